@@ -1,0 +1,84 @@
+:- module(geometry,
+          [ box_to_world/3,              % +Pose, +LocalBox, -WorldBox
+            boxes_overlap/2,             % +BoxA, +BoxB
+            box_circle_overlap/4,        % +Box, +Cx, +Cy, +Radius
+            point_in_box/3               % +X, +Y, +Box
+          ]).
+
+/** <module> Planar geometry for geometric reasoning
+
+Boxes are oriented rectangles in the plane, written box(Cx, Cy, Yaw, Hx, Hy):
+centre, orientation (rad) and half extents along the box's own axes. Poses are
+pose(X, Y, Yaw). Overlap tests use the separating-axis theorem; touching
+boundaries count as overlap only when they interpenetrate by more than
+geometry_tolerance (1e-9 m), so that adjacent regions do not overlap.
+*/
+
+tolerance(1.0e-9).
+
+%!  box_to_world(+Pose, +LocalBox, -WorldBox) is det.
+%
+%   Maps a box given in the frame of a body at Pose to the world frame.
+%
+%   @error type_error if Pose or LocalBox are not of the documented form.
+
+box_to_world(pose(X, Y, Yaw), box(Lx, Ly, LYaw, Hx, Hy), box(Wx, Wy, WYaw, Hx, Hy)) :-
+    !,
+    C is cos(Yaw), S is sin(Yaw),
+    Wx is X + C*Lx - S*Ly,
+    Wy is Y + S*Lx + C*Ly,
+    WYaw is Yaw + LYaw.
+box_to_world(Pose, Box, _) :-
+    must_be(oneof([pose(_,_,_)]), Pose),
+    type_error(box, Box).
+
+%!  boxes_overlap(+BoxA, +BoxB) is semidet.
+%
+%   True when the interiors of two oriented boxes intersect.
+
+boxes_overlap(A, B) :-
+    A = box(_, _, YawA, _, _),
+    B = box(_, _, YawB, _, _),
+    forall(member(Axis, [YawA, YawA+pi/2, YawB, YawB+pi/2]),
+           overlap_on_axis(A, B, Axis)).
+
+overlap_on_axis(A, B, Angle) :-
+    Ux is cos(Angle), Uy is sin(Angle),
+    projection(A, Ux, Uy, MinA, MaxA),
+    projection(B, Ux, Uy, MinB, MaxB),
+    tolerance(Tol),
+    MinA < MaxB - Tol,
+    MinB < MaxA - Tol.
+
+projection(box(Cx, Cy, Yaw, Hx, Hy), Ux, Uy, Min, Max) :-
+    Centre is Cx*Ux + Cy*Uy,
+    Radius is Hx*abs(cos(Yaw)*Ux + sin(Yaw)*Uy) + Hy*abs(-sin(Yaw)*Ux + cos(Yaw)*Uy),
+    Min is Centre - Radius,
+    Max is Centre + Radius.
+
+%!  box_circle_overlap(+Box, +Cx, +Cy, +Radius) is semidet.
+%
+%   True when an oriented box and a disc of Radius centred at (Cx, Cy)
+%   intersect.
+
+box_circle_overlap(box(Bx, By, Yaw, Hx, Hy), Cx, Cy, Radius) :-
+    local_point(Bx, By, Yaw, Cx, Cy, Lx, Ly),
+    Qx is max(-Hx, min(Hx, Lx)),
+    Qy is max(-Hy, min(Hy, Ly)),
+    tolerance(Tol),
+    (Lx-Qx)**2 + (Ly-Qy)**2 < (Radius - Tol)**2.
+
+%!  point_in_box(+X, +Y, +Box) is semidet.
+%
+%   True when point (X, Y) lies inside Box (boundary included).
+
+point_in_box(X, Y, box(Bx, By, Yaw, Hx, Hy)) :-
+    local_point(Bx, By, Yaw, X, Y, Lx, Ly),
+    abs(Lx) =< Hx,
+    abs(Ly) =< Hy.
+
+local_point(Bx, By, Yaw, X, Y, Lx, Ly) :-
+    Dx is X - Bx, Dy is Y - By,
+    C is cos(Yaw), S is sin(Yaw),
+    Lx is C*Dx + S*Dy,
+    Ly is -S*Dx + C*Dy.

@@ -1,0 +1,152 @@
+:- module(ontology,
+          [ load_ontology/1,            % +File
+            load_scene/1,               % +File
+            scene_loaded/1,             % -SceneName
+            individual/2,               % ?Name, ?IRI
+            individual_of/2,            % ?Name, +ClassLocalName
+            value/3,                    % +Name, +PropertyLocalName, -Value
+            related/3                   % ?Name, +PropertyLocalName, ?OtherName
+          ]).
+:- use_module(library(semweb/rdf_db)).
+:- use_module(library(semweb/rdfs)).
+:- use_module(library(sgml)).
+
+/** <module> Access to the abstract knowledge K
+
+Loads the manipulation TBox and one scene ABox at a time, and gives the other
+modules access to the scene's individuals by their local names (the names the
+scene file and the planner use, e.g. `car`), so no IRI leaves the reasoner.
+*/
+
+:- rdf_register_prefix(manip, 'https://w3id.org/ontological_planner/manipulation#').
+
+manip_iri(Local, IRI) :-
+    atom_concat('https://w3id.org/ontological_planner/manipulation#', Local, IRI).
+
+:- dynamic scene_graph/2.      % scene_graph(Graph, Namespace)
+
+%!  load_ontology(+File) is det.
+%
+%   Loads an OWL (RDF/XML) file into its own graph, replacing an earlier
+%   version of that graph.
+%
+%   @error existence_error(source_sink, File) if File does not exist.
+%   @error syntax_error(owl(File, Message)) if File is not valid RDF/XML.
+
+load_ontology(File) :-
+    must_be(atom, File),
+    (   exists_file(File)
+    ->  true
+    ;   existence_error(source_sink, File)
+    ),
+    absolute_file_name(File, Abs),
+    catch(load_structure(Abs, _, [dialect(xmlns), max_errors(0)]),
+          XmlError, owl_syntax_error(Abs, XmlError)),
+    catch(rdf_load(Abs, [graph(Abs), format(xml), silent(true)]),
+          E, owl_syntax_error(Abs, E)),
+    (   rdf_graph(Abs)
+    ->  true
+    ;   throw(error(syntax_error(owl(Abs, 'no triples')), _))
+    ).
+
+owl_syntax_error(File, error(Formal, _)) :-
+    !,
+    format(string(Msg), "~q", [Formal]),
+    throw(error(syntax_error(owl(File, Msg)), _)).
+owl_syntax_error(File, E) :-
+    format(string(Msg), "~q", [E]),
+    throw(error(syntax_error(owl(File, Msg)), _)).
+
+%!  load_scene(+File) is det.
+%
+%   Loads a scene ABox, unloading the previously loaded scene. The scene's
+%   namespace is its owl:Ontology IRI followed by `#`.
+%
+%   @error existence_error(source_sink, File)
+%   @error domain_error(scene_ontology, File) if File declares no owl:Ontology.
+
+load_scene(File) :-
+    load_ontology(File),
+    absolute_file_name(File, Graph),
+    (   rdf(Ontology, rdf:type, owl:'Ontology', Graph)
+    ->  true
+    ;   rdf_unload_graph(Graph),
+        domain_error(scene_ontology, File)
+    ),
+    atom_concat(Ontology, '#', Namespace),
+    forall(( scene_graph(Old, _), Old \== Graph ), rdf_unload_graph(Old)),
+    retractall(scene_graph(_, _)),
+    assertz(scene_graph(Graph, Namespace)).
+
+%!  scene_loaded(-SceneName) is semidet.
+%
+%   SceneName is the file base name of the loaded scene ABox.
+
+scene_loaded(Name) :-
+    scene_graph(Graph, _),
+    file_base_name(Graph, Base),
+    file_name_extension(Name, _, Base).
+
+%!  individual(?Name, ?IRI) is nondet.
+%
+%   Name is the local name of IRI, an individual of the loaded scene.
+
+individual(Name, IRI) :-
+    scene_graph(Graph, Namespace),
+    (   atom(Name)
+    ->  atom_concat(Namespace, Name, IRI),
+        once(rdf(IRI, rdf:type, _, Graph))
+    ;   rdf_resource_of_graph(IRI, Graph),
+        atom_concat(Namespace, Name, IRI)
+    ).
+
+rdf_resource_of_graph(IRI, Graph) :-
+    findall(S, rdf(S, rdf:type, _, Graph), Ss),
+    sort(Ss, Sorted),
+    member(IRI, Sorted).
+
+%!  individual_of(?Name, +Class) is nondet.
+%
+%   Name is a scene individual that is an instance of the manip class with
+%   local name Class, directly or through rdfs:subClassOf.
+
+individual_of(Name, Class) :-
+    manip_iri(Class, ClassIRI),
+    individual(Name, IRI),
+    rdfs_individual_of(IRI, ClassIRI).
+
+%!  value(+Name, +Property, -Value) is semidet.
+%
+%   Value is the number or atom of data property manip:Property of the
+%   individual Name.
+
+value(Name, Property, Value) :-
+    individual(Name, IRI),
+    manip_iri(Property, P),
+    rdf(IRI, P, Literal),
+    literal_value(Literal, Value),
+    !.
+
+literal_value(literal(type(_, Lexical)), Value) :-
+    !,
+    atom_number_or_atom(Lexical, Value).
+literal_value(literal(lang(_, Lexical)), Lexical) :- !.
+literal_value(literal(Lexical), Value) :-
+    atom_number_or_atom(Lexical, Value).
+
+atom_number_or_atom(Lexical, Value) :-
+    (   atom_number(Lexical, Number)
+    ->  Value = Number
+    ;   Value = Lexical
+    ).
+
+%!  related(?Name, +Property, ?Other) is nondet.
+%
+%   Scene individuals Name and Other are linked by object property
+%   manip:Property.
+
+related(Name, Property, Other) :-
+    manip_iri(Property, P),
+    individual(Name, IRI),
+    rdf(IRI, P, OtherIRI),
+    individual(Other, OtherIRI).

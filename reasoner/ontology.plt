@@ -1,0 +1,25 @@
+:- use_module(ontology).
+:- use_module(test_world).
+
+:- begin_tests(ontology, [setup(load_fixture)]).
+
+test(individual_by_local_name) :-
+    individual(crate, IRI),
+    sub_atom(IRI, _, _, 0, '#crate').
+test(subclass_instances, Ns == [pillar]) :-
+    findall(N, individual_of(N, 'FixedObject'), Ns).
+test(all_objects_through_subclasses, Ns == [crate, pillar, safe_box, shelf, trolley]) :-
+    findall(N, individual_of(N, 'ObjectsType'), Ns0), msort(Ns0, Ns).
+test(numeric_value, V == 0.5) :-
+    value(goal_area, regionRadius, V).
+test(missing_file, error(existence_error(source_sink, 'no/such.owl'))) :-
+    load_ontology('no/such.owl').
+test(malformed_file_named, [error(syntax_error(owl(File, _))), cleanup(load_fixture)]) :-
+    module_property(test_world, file(F)), file_directory_name(F, Dir),
+    atomic_list_concat([Dir, '/../owl/test/malformed/broken.owl'], Broken),
+    load_ontology(Broken),
+    sub_atom(File, _, _, 0, 'broken.owl').
+test(scene_name, S == fixture_scene) :-
+    scene_loaded(S).
+
+:- end_tests(ontology).

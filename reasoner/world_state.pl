@@ -1,0 +1,131 @@
+:- module(world_state,
+          [ replace_world/1,            % +World
+            clear_world/0,
+            world_body/5,               % ?Name, ?Pose, ?HalfExtents, ?Mass, ?Anchored
+            world_goal/2,               % -X, -Y
+            world_physics/2             % -Friction, -Gravity
+          ]).
+:- use_module(ontology).
+
+/** <module> Instantiated world facts at time t
+
+Holds the current state of the world as told by the planner: for every body
+its planar pose, bounding-box half extents (from its URDF), mass and whether
+it is anchored to the world, plus the goal position and the friction and
+gravity of the scene. replace_world/1 validates a whole new world first and
+only then replaces the old one, so a bad update loses nothing.
+
+World terms have the form
+
+    world(Bodies, goal(X, Y), physics(Friction, Gravity))
+
+with Bodies a list of body(Name, pose(X, Y, Yaw), size(Hx, Hy, Hz), Mass, Anchored).
+*/
+
+:- dynamic body_fact/5, goal_fact/2, physics_fact/2.
+
+%!  replace_world(+World) is det.
+%
+%   Replaces the current world facts by World.
+%
+%   @error type_error(world, World) if World is not a world/3 term.
+%   @error domain_error(Domain, Culprit) naming the first invalid element.
+%   @error existence_error(scene_individual, Name) for a body the loaded
+%          scene does not describe, or a scene object missing from World.
+
+replace_world(World) :-
+    validate_world(World),
+    World = world(Bodies, goal(GX, GY), physics(Mu, G)),
+    retractall(body_fact(_, _, _, _, _)),
+    retractall(goal_fact(_, _)),
+    retractall(physics_fact(_, _)),
+    forall(member(body(N, P, S, M, A), Bodies), assertz(body_fact(N, P, S, M, A))),
+    assertz(goal_fact(GX, GY)),
+    assertz(physics_fact(Mu, G)).
+
+%!  clear_world is det.
+%
+%   Forgets the current world (e.g. when another scene is loaded).
+
+clear_world :-
+    retractall(body_fact(_, _, _, _, _)),
+    retractall(goal_fact(_, _)),
+    retractall(physics_fact(_, _)).
+
+validate_world(World) :-
+    (   World = world(Bodies, goal(GX, GY), physics(Mu, G)), is_list(Bodies)
+    ->  true
+    ;   type_error(world, World)
+    ),
+    (   scene_loaded(_) -> true ; existence_error(scene, loaded) ),
+    maplist(validate_body, Bodies),
+    findall(N, member(body(N, _, _, _, _), Bodies), Names),
+    (   msort(Names, Sorted), sort(Names, Sorted)
+    ->  true
+    ;   domain_error(unique_body_names, Names)
+    ),
+    forall(member(V, [GX, GY]), finite_number(goal, V)),
+    non_negative(friction, Mu),
+    non_negative(gravity, G),
+    forall(( individual_of(Obj, 'ObjectsType') ; individual_of(Obj, 'Robot') ),
+           (   memberchk(Obj, Names)
+           ->  true
+           ;   existence_error(world_body, Obj)
+           )).
+
+validate_body(Body) :-
+    (   Body = body(Name, pose(X, Y, Yaw), size(Hx, Hy, Hz), Mass, Anchored)
+    ->  true
+    ;   type_error(body, Body)
+    ),
+    must_be(atom, Name),
+    (   ( individual_of(Name, 'ObjectsType') ; individual_of(Name, 'Robot') )
+    ->  true
+    ;   existence_error(scene_individual, Name)
+    ),
+    forall(member(V, [X, Y, Yaw]), finite_number(pose(Name), V)),
+    forall(member(V, [Hx, Hy, Hz]), positive(size(Name), V)),
+    non_negative(mass(Name), Mass),
+    must_be(boolean, Anchored).
+
+finite_number(What, V) :-
+    (   number(V), catch(( V =:= V, abs(V) < inf ), _, fail)
+    ->  true
+    ;   domain_error(finite_number(What), V)
+    ).
+
+positive(What, V) :-
+    finite_number(What, V),
+    (   V > 0 -> true ; domain_error(positive(What), V) ).
+
+non_negative(What, V) :-
+    finite_number(What, V),
+    (   V >= 0 -> true ; domain_error(non_negative(What), V) ).
+
+%!  world_body(?Name, ?Pose, ?HalfExtents, ?Mass, ?Anchored) is nondet.
+%
+%   A body of the current world.
+
+world_body(Name, Pose, Size, Mass, Anchored) :-
+    body_fact(Name, Pose, Size, Mass, Anchored).
+
+%!  world_goal(-X, -Y) is det.
+%
+%   The goal position of the current world.
+%
+%   @error existence_error(world_state, current) when no world was set.
+
+world_goal(X, Y) :-
+    (   goal_fact(X, Y) -> true ; no_world ).
+
+%!  world_physics(-Friction, -Gravity) is det.
+%
+%   Friction coefficient and gravity of the current world.
+%
+%   @error existence_error(world_state, current) when no world was set.
+
+world_physics(Mu, G) :-
+    (   physics_fact(Mu, G) -> true ; no_world ).
+
+no_world :-
+    existence_error(world_state, current).

@@ -1,0 +1,35 @@
+:- use_module(world_state).
+:- use_module(test_world).
+
+:- begin_tests(world_state, [setup(load_fixture), cleanup(set_fixture_world([]))]).
+
+test(replace_and_read, P == pose(1.0, 1.0, 0.0)) :-
+    set_fixture_world([crate-pose(1.0, 1.0, 0.0)]),
+    world_body(crate, P, _, _, _).
+test(unknown_body_rejected_and_nothing_lost, [error(existence_error(scene_individual, ufo)), cleanup(check_kept)]) :-
+    set_fixture_world([crate-pose(1.0, 1.0, 0.0)]),
+    fixture_world(world(Bodies, G, Ph)),
+    replace_world(world([body(ufo, pose(0,0,0), size(1,1,1), 1, false)|Bodies], G, Ph)).
+test(missing_scene_object, error(existence_error(world_body, crate))) :-
+    fixture_world(world(Bodies, G, Ph)),
+    exclude([body(N,_,_,_,_)]>>(N == crate), Bodies, Rest),
+    replace_world(world(Rest, G, Ph)).
+test(non_positive_size, error(domain_error(positive(size(crate)), 0.0))) :-
+    fixture_world(world(Bodies, G, Ph)),
+    select(body(crate, P, _, M, A), Bodies, Rest),
+    replace_world(world([body(crate, P, size(0.0, 1, 1), M, A)|Rest], G, Ph)).
+test(nan_pose, error(domain_error(finite_number(pose(crate)), _))) :-
+    fixture_world(world(Bodies, G, Ph)),
+    select(body(crate, _, S, M, A), Bodies, Rest),
+    Nan is nan,
+    replace_world(world([body(crate, pose(Nan, 0, 0), S, M, A)|Rest], G, Ph)).
+test(duplicate_names, error(domain_error(unique_body_names, _))) :-
+    fixture_world(world([B|Bodies], G, Ph)),
+    replace_world(world([B, B|Bodies], G, Ph)).
+test(not_a_world, error(type_error(world, foo))) :-
+    replace_world(foo).
+
+check_kept :-
+    world_body(crate, pose(1.0, 1.0, 0.0), _, _, _).
+
+:- end_tests(world_state).
