@@ -1,10 +1,11 @@
 :- module(query_server,
           [ qs_configure/4,             % +TimeLimit, +IdleTimeout, +MaxOpen, +MaxSolutions
-            qs_open/4,                  % +Id, +Mode, +Text, -Reply
+            qs_open/5,                  % +Id, +Mode, +Text, -Status, -Message
             qs_next/3,                  % +Id, -Status, -Solution
             qs_finish/1,                % +Id
             qs_reap/1,                  % -Reaped
-            qs_open_count/1             % -Count
+            qs_open_count/1,            % -Count
+            qs_message/2                % +Exception, -Message
           ]).
 :- use_module(library(sandbox)).
 :- use_module(library(http/json)).
@@ -62,17 +63,27 @@ positive_number(X) :-
     must_be(number, X),
     (   X > 0 -> true ; domain_error(positive_number, X) ).
 
-%!  qs_open(+Id, +Mode, +Text, -Reply) is det.
+%!  qs_open(+Id, +Mode, +Text, -Status, -Message) is det.
 %
 %   Opens query Text (a string, final full stop optional) under Id in Mode
-%   (`all` or `incremental`). Reply is `ok` or error(Message) with Message a
-%   string saying what was wrong: empty or duplicate id, too many open
-%   queries, syntax error, unsafe goal, or, in `all` mode, an exception or
-%   the time limit while computing the solutions.
+%   (`all` or `incremental`). Status is `ok` (Message "") or `error` with
+%   Message a string saying what was wrong: empty or duplicate id, too many
+%   open queries, syntax error, unsafe goal, or, in `all` mode, an exception
+%   or the time limit while computing the solutions.
 
-qs_open(Id, Mode, Text, Reply) :-
-    catch(open_checked(Id, Mode, Text), error(query(Message), _), true),
-    (   var(Message) -> Reply = ok ; Reply = error(Message) ).
+qs_open(Id, Mode, Text, Status, Message) :-
+    catch(open_checked(Id, Mode, Text), error(query(Message0), _), true),
+    (   var(Message0)
+    ->  Status = ok, Message = ""
+    ;   Status = error, Message = Message0
+    ).
+
+%!  qs_message(+Exception, -Message) is det.
+%
+%   Message is the text SWI-Prolog prints for Exception.
+
+qs_message(E, Message) :-
+    message_string(E, Message).
 
 open_checked(Id, Mode, Text) :-
     check_new_id(Id),

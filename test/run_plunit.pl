@@ -20,8 +20,8 @@ main :-
     findall(Unit:Name, plunit:current_test(Unit, Name, _, _, _), Cases),
     maplist(run_case, Cases, Results),
     write_report(Report, Results),
-    include(==(failed), Results, Failures0),
-    length(Results, N), length(Failures0, F), P is N - F,
+    include(failed_case, Results, Failures),
+    length(Results, N), length(Failures, F), P is N - F,
     format("~d passed, ~d failed~n", [P, F]),
     (   F =:= 0 -> halt(0) ; halt(1) ).
 main :-
@@ -46,9 +46,11 @@ run_case(Unit:Name, result(Unit, Name, Verdict, Seconds)) :-
     get_time(T1),
     Seconds is T1 - T0.
 
+failed_case(result(_, _, failed, _)).
+
 write_report(File, Results) :-
     length(Results, N),
-    include([result(_, _, failed, _)]>>true, Results, Failed),
+    include(failed_case, Results, Failed),
     length(Failed, F),
     maplist(case_element, Results, Cases),
     setup_call_cleanup(open(File, write, Out, [encoding(utf8)]),

@@ -1,0 +1,74 @@
+cmake_minimum_required(VERSION 3.16)
+project(ontological_planner)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS
+  roscpp roslib std_msgs geometry_msgs nav_msgs visualization_msgs message_generation)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SWIPL REQUIRED swipl)
+
+catkin_python_setup()
+
+add_message_files(DIRECTORY msg FILES
+  BodyFacts.msg ManipulationRegion.msg ObjectAction.msg ObjectClass.msg RegionValidity.msg)
+add_service_files(DIRECTORY srv FILES
+  PrologQuery.srv PrologNextSolution.srv PrologFinish.srv
+  ObjectClassification.srv ActionType.srv DetermineGoalRegion.srv ValidRegion.srv
+  ManipulationRegions.srv TaskKnowledge.srv UpdateWorld.srv LoadScene.srv)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs nav_msgs)
+
+catkin_package(CATKIN_DEPENDS message_runtime roscpp std_msgs geometry_msgs nav_msgs visualization_msgs)
+
+# ---------------------------------------------------------------- reasoning (ROS-free)
+add_library(op_reasoning
+  reasoner/src/prolog_engine.cpp
+  reasoner/src/prolog_reasoner.cpp)
+target_include_directories(op_reasoning PUBLIC reasoner/include ${SWIPL_INCLUDE_DIRS})
+target_link_directories(op_reasoning PUBLIC ${SWIPL_LIBRARY_DIRS})
+target_link_libraries(op_reasoning PUBLIC ${SWIPL_LIBRARIES})
+
+# ---------------------------------------------------------------- reasoner node
+add_executable(reasoner_node
+  reasoner/src/reasoner_node.cpp
+  reasoner/src/reasoner_services.cpp)
+target_include_directories(reasoner_node PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(reasoner_node op_reasoning ${catkin_LIBRARIES})
+add_dependencies(reasoner_node ${PROJECT_NAME}_generate_messages_cpp)
+
+add_executable(reasoner_benchmark test/benchmark/reasoner_latency.cpp)
+target_include_directories(reasoner_benchmark PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(reasoner_benchmark ${catkin_LIBRARIES})
+add_dependencies(reasoner_benchmark ${PROJECT_NAME}_generate_messages_cpp)
+
+catkin_install_python(PROGRAMS scripts/query scripts/reasoner_soak
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS reasoner_node reasoner_benchmark op_reasoning
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(DIRECTORY launch owl reasoner scenes config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+# ---------------------------------------------------------------- tests
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+
+  catkin_add_gtest(test_prolog_reasoner test/test_prolog_reasoner.cpp)
+  target_link_libraries(test_prolog_reasoner op_reasoning)
+  target_compile_definitions(test_prolog_reasoner PRIVATE SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+  catkin_run_tests_target(plunit reasoner plunit-reasoner.xml
+    COMMAND "swipl ${CMAKE_CURRENT_SOURCE_DIR}/test/run_plunit.pl ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/plunit-reasoner.xml")
+  catkin_run_tests_target(owl rdflib owl-rdflib.xml
+    COMMAND "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/test_owl_rdflib.py ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/owl-rdflib.xml")
+
+  add_rostest_gtest(test_reasoner_services test/reasoner_services.test test/test_reasoner_services.cpp)
+  target_link_libraries(test_reasoner_services ${catkin_LIBRARIES})
+  add_dependencies(test_reasoner_services ${PROJECT_NAME}_generate_messages_cpp reasoner_node)
+  add_rostest(test/reasoner_rospy.test DEPENDENCIES reasoner_node ${PROJECT_NAME}_generate_messages_py)
+endif()

@@ -1,0 +1,56 @@
+#ifndef ONTOLOGICAL_PLANNER_PROLOG_REASONER_H
+#define ONTOLOGICAL_PLANNER_PROLOG_REASONER_H
+
+#include "ontological_planner/prolog_engine.h"
+#include "ontological_planner/reasoner.h"
+
+#include <string>
+#include <vector>
+
+namespace ontological_planner::core
+{
+/**
+ * \brief The reasoner in process: the Prolog modules of reasoner/ over the OWL files, called directly.
+ *
+ * Used by the reasoner node behind its services, and by tests and benchmarks of the core.
+ * The query methods take optional filters (empty = any), like the typed services.
+ */
+class PrologReasoner : public Reasoner
+{
+public:
+  /**
+   * \brief Loads the Prolog modules in module_dir (reasoner/) and the TBox files.
+   * \throws ReasonerError naming the file that could not be loaded.
+   */
+  PrologReasoner(const std::string& module_dir, const std::vector<std::string>& tbox_files);
+
+  void loadScene(const std::string& owl_file) override;
+  void updateWorld(const WorldFacts& world) override;
+  std::vector<ObjectClass> objectClassification() override { return objectClassification("", "", ""); }
+  std::vector<ObjectAction> actionTypes() override { return actionTypes("", "", ""); }
+  std::vector<ManipulationRegion> manipulationRegions() override;
+  std::vector<std::string> goalOccupants() override;
+  std::vector<RegionValidity> regionValidity() override { return regionValidity("", "", ""); }
+  TaskKnowledge taskKnowledge() override;
+
+  /** \brief object_classification/3 with each argument bound when non-empty. */
+  std::vector<ObjectClass> objectClassification(const std::string& object, const std::string& object_type,
+                                                const std::string& manip_type);
+  /** \brief action_type/3 with each argument bound when non-empty. */
+  std::vector<ObjectAction> actionTypes(const std::string& object, const std::string& element,
+                                        const std::string& action);
+  /** \brief determine_goal_region/1 ("null" when free), with the argument bound when non-empty. */
+  std::vector<std::string> determineGoalRegion(const std::string& object);
+  /** \brief valid_region/3 with each argument bound when non-empty ("true"/"false" for the validity). */
+  std::vector<RegionValidity> regionValidity(const std::string& object, const std::string& element,
+                                             const std::string& valid);
+  /** \brief Name of the loaded scene ("" when none). */
+  std::string sceneName();
+
+private:
+  PrologEngine& engine_;
+};
+
+}  // namespace ontological_planner::core
+
+#endif

@@ -1,0 +1,108 @@
+#ifndef ONTOLOGICAL_PLANNER_REASONER_H
+#define ONTOLOGICAL_PLANNER_REASONER_H
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace ontological_planner::core
+{
+/** \brief An error reported by the reasoner: bad input, unknown object, broken OWL, lost connection. */
+class ReasonerError : public std::runtime_error
+{
+public:
+  using std::runtime_error::runtime_error;
+};
+
+/** \brief What the reasoner needs to know of one body at time t (from its URDF and the world state). */
+struct BodyFacts
+{
+  std::string name;  ///< scene individual name, e.g. "car"
+  double x{0.0}, y{0.0}, yaw{0.0};
+  double half_x{0.0}, half_y{0.0}, half_z{0.0};  ///< bounding-box half extents in the body frame
+  double mass{0.0};
+  bool anchored{false};  ///< fixed to the world in its URDF
+};
+
+/** \brief The instantiated world facts sent to the reasoner. */
+struct WorldFacts
+{
+  std::vector<BodyFacts> bodies;
+  double goal_x{0.0}, goal_y{0.0};
+  double friction{0.0};
+  double gravity{9.81};
+};
+
+/** \brief One answer of object_classification/3. */
+struct ObjectClass
+{
+  std::string object, object_type, manip_type;
+};
+
+/** \brief One answer of action_type/3. */
+struct ObjectAction
+{
+  std::string object, element, action;
+};
+
+/** \brief An oriented planar box: centre, yaw and half extents along its own axes. */
+struct PlanarBox
+{
+  double cx{0.0}, cy{0.0}, yaw{0.0}, hx{0.0}, hy{0.0};
+};
+
+/** \brief The manipulation region of a pushable element, in the frame of its object. */
+struct ManipulationRegion
+{
+  std::string object, element;
+  PlanarBox local;
+};
+
+/** \brief One answer of valid_region/3. */
+struct RegionValidity
+{
+  std::string object, element;
+  bool valid{false};
+};
+
+/** \brief Facts of the task: the robot, the goal region's radius and the robot's limits. */
+struct TaskKnowledge
+{
+  std::string robot;
+  double goal_radius{0.0};
+  double max_push_force{0.0};
+  double max_speed{0.0};
+};
+
+/**
+ * \brief The knowledge-based reasoning engine as the planner sees it.
+ *
+ * Two implementations run the same Prolog predicates: PrologReasoner in process, and the
+ * planner node's ROS client of the reasoner node. Every call throws ReasonerError on failure.
+ */
+class Reasoner
+{
+public:
+  virtual ~Reasoner() = default;
+
+  /** \brief Loads a scene's OWL individuals, replacing the previous scene. */
+  virtual void loadScene(const std::string& owl_file) = 0;
+  /** \brief Replaces the instantiated world facts. */
+  virtual void updateWorld(const WorldFacts& world) = 0;
+  /** \brief All answers of object_classification(O, T, M). */
+  virtual std::vector<ObjectClass> objectClassification() = 0;
+  /** \brief All answers of action_type(O, E, A). */
+  virtual std::vector<ObjectAction> actionTypes() = 0;
+  /** \brief The manipulation regions of all pushable elements (object frame). */
+  virtual std::vector<ManipulationRegion> manipulationRegions() = 0;
+  /** \brief The objects occupying the goal region (empty when it is free). */
+  virtual std::vector<std::string> goalOccupants() = 0;
+  /** \brief All answers of valid_region(O, E, V). */
+  virtual std::vector<RegionValidity> regionValidity() = 0;
+  /** \brief The task's robot, goal radius and robot limits. */
+  virtual TaskKnowledge taskKnowledge() = 0;
+};
+
+}  // namespace ontological_planner::core
+
+#endif

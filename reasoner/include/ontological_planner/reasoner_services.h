@@ -1,0 +1,58 @@
+#ifndef ONTOLOGICAL_PLANNER_REASONER_SERVICES_H
+#define ONTOLOGICAL_PLANNER_REASONER_SERVICES_H
+
+#include "ontological_planner/prolog_reasoner.h"
+
+#include <ontological_planner/ActionType.h>
+#include <ontological_planner/DetermineGoalRegion.h>
+#include <ontological_planner/LoadScene.h>
+#include <ontological_planner/ManipulationRegions.h>
+#include <ontological_planner/ObjectClassification.h>
+#include <ontological_planner/PrologFinish.h>
+#include <ontological_planner/PrologNextSolution.h>
+#include <ontological_planner/PrologQuery.h>
+#include <ontological_planner/TaskKnowledge.h>
+#include <ontological_planner/UpdateWorld.h>
+#include <ontological_planner/ValidRegion.h>
+#include <ros/ros.h>
+
+#include <memory>
+#include <vector>
+
+namespace ontological_planner
+{
+/**
+ * \brief ROS face of the reasoner: json_prolog-compatible generic services and one typed
+ * service per predicate, all translated to PrologReasoner and the query server module.
+ *
+ * Parameters (private): ~module_dir, ~tbox_files, ~scene_owl, ~query_time_limit (1.0 s),
+ * ~idle_timeout (60 s), ~max_open_queries (256), ~max_solutions (100000).
+ */
+class ReasonerServices
+{
+public:
+  /** \brief Loads modules and ontologies and advertises the services; throws ReasonerError. */
+  explicit ReasonerServices(ros::NodeHandle& private_nh);
+
+private:
+  bool query(PrologQuery::Request& req, PrologQuery::Response& res);
+  bool nextSolution(PrologNextSolution::Request& req, PrologNextSolution::Response& res);
+  bool finish(PrologFinish::Request& req, PrologFinish::Response& res);
+  bool objectClassification(ObjectClassification::Request& req, ObjectClassification::Response& res);
+  bool actionType(ActionType::Request& req, ActionType::Response& res);
+  bool determineGoalRegion(DetermineGoalRegion::Request& req, DetermineGoalRegion::Response& res);
+  bool validRegion(ValidRegion::Request& req, ValidRegion::Response& res);
+  bool manipulationRegions(ManipulationRegions::Request& req, ManipulationRegions::Response& res);
+  bool taskKnowledge(TaskKnowledge::Request& req, TaskKnowledge::Response& res);
+  bool updateWorld(UpdateWorld::Request& req, UpdateWorld::Response& res);
+  bool loadScene(LoadScene::Request& req, LoadScene::Response& res);
+  void reapIdleQueries(const ros::TimerEvent&);
+
+  std::unique_ptr<core::PrologReasoner> reasoner_;
+  std::vector<ros::ServiceServer> services_;
+  ros::Timer reaper_;
+};
+
+}  // namespace ontological_planner
+
+#endif

@@ -1,0 +1,149 @@
+#include "ontological_planner/prolog_engine.h"
+
+#include "ontological_planner/reasoner.h"
+
+#include <mutex>
+
+namespace ontological_planner::core
+{
+namespace
+{
+/** Makes sure the calling thread has a Prolog engine. */
+void attachThread()
+{
+  if (PL_thread_self() == -1 && PL_thread_attach_engine(nullptr) < 0)
+    throw ReasonerError("cannot attach a Prolog engine to this thread");
+}
+
+/** Text of a Prolog exception term, as SWI-Prolog would print it. */
+std::string exceptionText(term_t exception)
+{
+  fid_t frame = PL_open_foreign_frame();
+  term_t args = PL_new_term_refs(2);
+  PL_put_term(args, exception);
+  std::string text = "unprintable Prolog exception";
+  predicate_t message = PL_predicate("qs_message", 2, "query_server");
+  char* chars = nullptr;
+  if (PL_call_predicate(nullptr, PL_Q_CATCH_EXCEPTION, message, args) &&
+      PL_get_chars(args + 1, &chars, CVT_ALL | CVT_WRITEQ | REP_UTF8 | BUF_STACK))
+    text = chars;
+  else if (PL_get_chars(exception, &chars, CVT_WRITEQ | REP_UTF8 | BUF_STACK))
+    text = chars;
+  PL_discard_foreign_frame(frame);
+  return text;
+}
+
+void putArg(term_t t, const PrologArg& arg)
+{
+  switch (arg.kind)
+  {
+    case PrologArg::Kind::Atom:
+      PL_put_chars(t, PL_ATOM | REP_UTF8, arg.text.size(), arg.text.c_str());
+      break;
+    case PrologArg::Kind::String:
+      PL_put_chars(t, PL_STRING | REP_UTF8, arg.text.size(), arg.text.c_str());
+      break;
+    case PrologArg::Kind::Var:
+      PL_put_variable(t);
+      break;
+  }
+}
+
+PrologValue readValue(term_t t)
+{
+  double number = 0.0;
+  if (PL_is_number(t) && PL_get_float(t, &number))
+    return number;
+  char* chars = nullptr;
+  size_t length = 0;
+  if (PL_get_nchars(t, &length, &chars, CVT_ATOM | CVT_STRING | REP_UTF8 | BUF_STACK))
+    return std::string(chars, length);
+  if (PL_get_nchars(t, &length, &chars, CVT_WRITEQ | REP_UTF8 | BUF_STACK))
+    return std::string(chars, length);
+  return std::string();
+}
+
+predicate_t lookup(const std::string& module, const std::string& predicate, int arity)
+{
+  return PL_predicate(predicate.c_str(), arity, module.c_str());
+}
+}  // namespace
+
+PrologEngine::PrologEngine()
+{
+  static const char* argv[] = {"ontological_planner", "-q", "--no-packs", "--signals=true", nullptr};
+  if (!PL_is_initialised(nullptr, nullptr) && !PL_initialise(4, const_cast<char**>(argv)))
+    throw ReasonerError("cannot initialise SWI-Prolog");
+}
+
+PrologEngine& PrologEngine::instance()
+{
+  static PrologEngine engine;
+  return engine;
+}
+
+void PrologEngine::loadModule(const std::string& file)
+{
+  callOnce("system", "use_module", 1, [&](term_t args) {
+    PL_put_chars(args, PL_ATOM | REP_UTF8, file.size(), file.c_str());
+  });
+}
+
+void PrologEngine::callOnce(const std::string& module, const std::string& predicate, int arity,
+                            const std::function<void(term_t)>& build_args)
+{
+  attachThread();
+  fid_t frame = PL_open_foreign_frame();
+  term_t args = PL_new_term_refs(arity);
+  build_args(args);
+  qid_t query = PL_open_query(nullptr, PL_Q_CATCH_EXCEPTION | PL_Q_EXT_STATUS, lookup(module, predicate, arity), args);
+  const int status = PL_next_solution(query);
+  std::string error;
+  if (status == PL_S_EXCEPTION)
+    error = exceptionText(PL_exception(query));
+  else if (status == PL_S_FALSE)
+    error = module + ":" + predicate + " failed";
+  PL_cut_query(query);
+  PL_discard_foreign_frame(frame);
+  if (!error.empty())
+    throw ReasonerError(error);
+}
+
+std::vector<std::vector<PrologValue>> PrologEngine::solutions(const std::string& module, const std::string& predicate,
+                                                              const std::vector<PrologArg>& args)
+{
+  attachThread();
+  const int arity = static_cast<int>(args.size());
+  fid_t frame = PL_open_foreign_frame();
+  term_t terms = PL_new_term_refs(arity);
+  for (int i = 0; i < arity; ++i)
+    putArg(terms + i, args[static_cast<size_t>(i)]);
+  qid_t query = PL_open_query(nullptr, PL_Q_CATCH_EXCEPTION | PL_Q_EXT_STATUS, lookup(module, predicate, arity), terms);
+  std::vector<std::vector<PrologValue>> rows;
+  std::string error;
+  for (;;)
+  {
+    const int status = PL_next_solution(query);
+    if (status == PL_S_EXCEPTION)
+    {
+      error = exceptionText(PL_exception(query));
+      break;
+    }
+    if (status == PL_S_FALSE)
+      break;
+    std::vector<PrologValue> row;
+    row.reserve(args.size());
+    for (int i = 0; i < arity; ++i)
+      row.push_back(readValue(terms + i));
+    rows.push_back(std::move(row));
+    if (status == PL_S_LAST)
+      break;
+  }
+  PL_cut_query(query);
+  PL_discard_foreign_frame(frame);
+  if (!error.empty())
+    throw ReasonerError(error);
+  return rows;
+}
+
+}  // namespace ontological_planner::core

@@ -1,0 +1,182 @@
+#include "ontological_planner/prolog_reasoner.h"
+
+#include <fstream>
+
+namespace ontological_planner::core
+{
+namespace
+{
+const std::string& text(const PrologValue& value)
+{
+  static const std::string empty;
+  const auto* s = std::get_if<std::string>(&value);
+  return s ? *s : empty;
+}
+
+double number(const PrologValue& value)
+{
+  const auto* d = std::get_if<double>(&value);
+  if (!d)
+    throw ReasonerError("reasoner answered '" + text(value) + "' where a number was expected");
+  return *d;
+}
+
+void requireFile(const std::string& file)
+{
+  if (!std::ifstream(file).good())
+    throw ReasonerError("cannot read file '" + file + "'");
+}
+
+void putFloat(term_t t, double value)
+{
+  if (!PL_put_float(t, value))
+    throw ReasonerError("out of Prolog stack while building the world");
+}
+
+/** Builds body(Name, pose(X, Y, Yaw), size(Hx, Hy, Hz), Mass, Anchored). */
+void putBody(term_t t, const BodyFacts& body)
+{
+  term_t a = PL_new_term_refs(5);
+  if (!PL_put_chars(a, PL_ATOM | REP_UTF8, body.name.size(), body.name.c_str()))
+    throw ReasonerError("body name '" + body.name + "' is not valid UTF-8");
+  term_t pose = PL_new_term_refs(3);
+  putFloat(pose, body.x);
+  putFloat(pose + 1, body.y);
+  putFloat(pose + 2, body.yaw);
+  PL_cons_functor_v(a + 1, PL_new_functor(PL_new_atom("pose"), 3), pose);
+  term_t size = PL_new_term_refs(3);
+  putFloat(size, body.half_x);
+  putFloat(size + 1, body.half_y);
+  putFloat(size + 2, body.half_z);
+  PL_cons_functor_v(a + 2, PL_new_functor(PL_new_atom("size"), 3), size);
+  putFloat(a + 3, body.mass);
+  PL_put_atom_chars(a + 4, body.anchored ? "true" : "false");
+  PL_cons_functor_v(t, PL_new_functor(PL_new_atom("body"), 5), a);
+}
+}  // namespace
+
+PrologReasoner::PrologReasoner(const std::string& module_dir, const std::vector<std::string>& tbox_files)
+  : engine_(PrologEngine::instance())
+{
+  for (const char* module : {"manipulation.pl", "typed_api.pl", "query_server.pl"})
+  {
+    const std::string file = module_dir + "/" + module;
+    requireFile(file);
+    engine_.loadModule(file);
+  }
+  for (const auto& file : tbox_files)
+  {
+    requireFile(file);
+    engine_.solutions("ontology", "load_ontology", {PrologArg::atom(file)});
+  }
+}
+
+void PrologReasoner::loadScene(const std::string& owl_file)
+{
+  engine_.solutions("ontology", "load_scene", {PrologArg::atom(owl_file)});
+  engine_.solutions("world_state", "clear_world", {});
+}
+
+void PrologReasoner::updateWorld(const WorldFacts& world)
+{
+  engine_.callOnce("world_state", "replace_world", 1, [&](term_t args) {
+    term_t list = PL_new_term_ref();
+    PL_put_nil(list);
+    term_t body = PL_new_term_ref();
+    for (auto it = world.bodies.rbegin(); it != world.bodies.rend(); ++it)
+    {
+      putBody(body, *it);
+      PL_cons_list(list, body, list);
+    }
+    term_t w = PL_new_term_refs(3);
+    PL_put_term(w, list);
+    term_t goal = PL_new_term_refs(2);
+    putFloat(goal, world.goal_x);
+    putFloat(goal + 1, world.goal_y);
+    PL_cons_functor_v(w + 1, PL_new_functor(PL_new_atom("goal"), 2), goal);
+    term_t physics = PL_new_term_refs(2);
+    putFloat(physics, world.friction);
+    putFloat(physics + 1, world.gravity);
+    PL_cons_functor_v(w + 2, PL_new_functor(PL_new_atom("physics"), 2), physics);
+    PL_cons_functor_v(args, PL_new_functor(PL_new_atom("world"), 3), w);
+  });
+}
+
+std::vector<ObjectClass> PrologReasoner::objectClassification(const std::string& object, const std::string& object_type,
+                                                              const std::string& manip_type)
+{
+  std::vector<ObjectClass> result;
+  for (const auto& row :
+       engine_.solutions("manipulation", "object_classification",
+                         {PrologArg::atomOrVar(object), PrologArg::atomOrVar(object_type), PrologArg::atomOrVar(manip_type)}))
+    result.push_back({text(row[0]), text(row[1]), text(row[2])});
+  return result;
+}
+
+std::vector<ObjectAction> PrologReasoner::actionTypes(const std::string& object, const std::string& element,
+                                                      const std::string& action)
+{
+  std::vector<ObjectAction> result;
+  for (const auto& row :
+       engine_.solutions("manipulation", "action_type",
+                         {PrologArg::atomOrVar(object), PrologArg::atomOrVar(element), PrologArg::atomOrVar(action)}))
+    result.push_back({text(row[0]), text(row[1]), text(row[2])});
+  return result;
+}
+
+std::vector<ManipulationRegion> PrologReasoner::manipulationRegions()
+{
+  std::vector<ManipulationRegion> result;
+  for (const auto& row : engine_.solutions("typed_api", "region_row",
+                                           {PrologArg::var(), PrologArg::var(), PrologArg::var(), PrologArg::var(),
+                                            PrologArg::var(), PrologArg::var(), PrologArg::var()}))
+    result.push_back({text(row[0]), text(row[1]),
+                      {number(row[2]), number(row[3]), number(row[4]), number(row[5]), number(row[6])}});
+  return result;
+}
+
+std::vector<std::string> PrologReasoner::determineGoalRegion(const std::string& object)
+{
+  std::vector<std::string> result;
+  for (const auto& row : engine_.solutions("manipulation", "determine_goal_region", {PrologArg::atomOrVar(object)}))
+    result.push_back(text(row[0]));
+  return result;
+}
+
+std::vector<std::string> PrologReasoner::goalOccupants()
+{
+  std::vector<std::string> occupants;
+  for (const auto& name : determineGoalRegion(""))
+    if (name != "null")
+      occupants.push_back(name);
+  return occupants;
+}
+
+std::vector<RegionValidity> PrologReasoner::regionValidity(const std::string& object, const std::string& element,
+                                                           const std::string& valid)
+{
+  std::vector<RegionValidity> result;
+  for (const auto& row :
+       engine_.solutions("manipulation", "valid_region",
+                         {PrologArg::atomOrVar(object), PrologArg::atomOrVar(element), PrologArg::atomOrVar(valid)}))
+    result.push_back({text(row[0]), text(row[1]), text(row[2]) == "true"});
+  return result;
+}
+
+TaskKnowledge PrologReasoner::taskKnowledge()
+{
+  const auto rows = engine_.solutions("manipulation", "task_knowledge",
+                                      {PrologArg::var(), PrologArg::var(), PrologArg::var(), PrologArg::var()});
+  if (rows.empty())
+    throw ReasonerError("task_knowledge/4 has no answer");
+  const auto& row = rows.front();
+  return {text(row[0]), number(row[1]), number(row[2]), number(row[3])};
+}
+
+std::string PrologReasoner::sceneName()
+{
+  const auto rows = engine_.solutions("ontology", "scene_loaded", {PrologArg::var()});
+  return rows.empty() ? std::string() : text(rows.front()[0]);
+}
+
+}  // namespace ontological_planner::core

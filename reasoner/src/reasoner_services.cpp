@@ -1,0 +1,263 @@
+#include "ontological_planner/reasoner_services.h"
+
+#include <ros/package.h>
+
+#include <string>
+
+namespace ontological_planner
+{
+using core::PrologArg;
+using core::PrologEngine;
+using core::PrologValue;
+using core::ReasonerError;
+
+namespace
+{
+/** Runs a typed-service body, turning reasoner errors into ok=false and a message. */
+template <typename Response, typename Body>
+bool answer(Response& res, const char* service, Body body)
+{
+  try
+  {
+    body();
+    res.ok = true;
+  }
+  catch (const ReasonerError& e)
+  {
+    res.ok = false;
+    res.message = e.what();
+    ROS_DEBUG("%s: %s", service, e.what());
+  }
+  return true;
+}
+
+const std::string& textOf(const PrologValue& value)
+{
+  static const std::string empty;
+  const auto* s = std::get_if<std::string>(&value);
+  return s ? *s : empty;
+}
+}  // namespace
+
+ReasonerServices::ReasonerServices(ros::NodeHandle& nh)
+{
+  const std::string package_dir = ros::package::getPath("ontological_planner");
+  std::string module_dir;
+  nh.param<std::string>("module_dir", module_dir, package_dir + "/reasoner");
+  std::vector<std::string> tbox_files;
+  nh.param("tbox_files", tbox_files, std::vector<std::string>{package_dir + "/owl/manipulation.owl"});
+  std::string scene_owl;
+  nh.param<std::string>("scene_owl", scene_owl, "");
+  double time_limit = 1.0;
+  double idle_timeout = 60.0;
+  int max_open = 256;
+  int max_solutions = 100000;
+  nh.param("query_time_limit", time_limit, time_limit);
+  nh.param("idle_timeout", idle_timeout, idle_timeout);
+  nh.param("max_open_queries", max_open, max_open);
+  nh.param("max_solutions", max_solutions, max_solutions);
+
+  reasoner_ = std::make_unique<core::PrologReasoner>(module_dir, tbox_files);
+  PrologEngine::instance().callOnce("query_server", "qs_configure", 4, [&](term_t args) {
+    if (!PL_put_float(args, time_limit) || !PL_put_float(args + 1, idle_timeout) ||
+        !PL_put_integer(args + 2, max_open) || !PL_put_integer(args + 3, max_solutions))
+      throw ReasonerError("cannot pass the query server's configuration to Prolog");
+  });
+  if (!scene_owl.empty())
+  {
+    reasoner_->loadScene(scene_owl);
+    ROS_INFO("reasoner: loaded scene '%s' from %s", reasoner_->sceneName().c_str(), scene_owl.c_str());
+  }
+
+  services_.push_back(nh.advertiseService("query", &ReasonerServices::query, this));
+  services_.push_back(nh.advertiseService("next_solution", &ReasonerServices::nextSolution, this));
+  services_.push_back(nh.advertiseService("finish", &ReasonerServices::finish, this));
+  services_.push_back(nh.advertiseService("object_classification", &ReasonerServices::objectClassification, this));
+  services_.push_back(nh.advertiseService("action_type", &ReasonerServices::actionType, this));
+  services_.push_back(nh.advertiseService("determine_goal_region", &ReasonerServices::determineGoalRegion, this));
+  services_.push_back(nh.advertiseService("valid_region", &ReasonerServices::validRegion, this));
+  services_.push_back(nh.advertiseService("manipulation_regions", &ReasonerServices::manipulationRegions, this));
+  services_.push_back(nh.advertiseService("task_knowledge", &ReasonerServices::taskKnowledge, this));
+  services_.push_back(nh.advertiseService("update_world", &ReasonerServices::updateWorld, this));
+  services_.push_back(nh.advertiseService("load_scene", &ReasonerServices::loadScene, this));
+  reaper_ = nh.createTimer(ros::Duration(std::max(0.05, idle_timeout / 4.0)), &ReasonerServices::reapIdleQueries, this);
+}
+
+bool ReasonerServices::query(PrologQuery::Request& req, PrologQuery::Response& res)
+{
+  if (req.mode != PrologQuery::Request::ALL_SOLUTIONS && req.mode != PrologQuery::Request::INCREMENTAL)
+  {
+    res.ok = false;
+    res.message = "unknown mode " + std::to_string(req.mode) + " (ALL_SOLUTIONS=0, INCREMENTAL=1)";
+    return true;
+  }
+  const char* mode = req.mode == PrologQuery::Request::ALL_SOLUTIONS ? "all" : "incremental";
+  try
+  {
+    const auto rows = PrologEngine::instance().solutions(
+        "query_server", "qs_open",
+        {PrologArg::string(req.id), PrologArg::atom(mode), PrologArg::string(req.query), PrologArg::var(),
+         PrologArg::var()});
+    res.ok = !rows.empty() && textOf(rows[0][3]) == "ok";
+    res.message = rows.empty() ? "query could not be opened" : textOf(rows[0][4]);
+  }
+  catch (const ReasonerError& e)
+  {
+    res.ok = false;
+    res.message = e.what();
+  }
+  return true;
+}
+
+bool ReasonerServices::nextSolution(PrologNextSolution::Request& req, PrologNextSolution::Response& res)
+{
+  try
+  {
+    const auto rows = PrologEngine::instance().solutions(
+        "query_server", "qs_next", {PrologArg::string(req.id), PrologArg::var(), PrologArg::var()});
+    const std::string status = rows.empty() ? "query_failed" : textOf(rows[0][1]);
+    res.solution = rows.empty() ? "" : textOf(rows[0][2]);
+    if (status == "ok")
+      res.status = PrologNextSolution::Response::OK;
+    else if (status == "no_solution")
+      res.status = PrologNextSolution::Response::NO_SOLUTION;
+    else if (status == "wrong_id")
+      res.status = PrologNextSolution::Response::WRONG_ID;
+    else
+      res.status = PrologNextSolution::Response::QUERY_FAILED;
+  }
+  catch (const ReasonerError& e)
+  {
+    res.status = PrologNextSolution::Response::QUERY_FAILED;
+    res.solution = e.what();
+  }
+  return true;
+}
+
+bool ReasonerServices::finish(PrologFinish::Request& req, PrologFinish::Response&)
+{
+  try
+  {
+    PrologEngine::instance().solutions("query_server", "qs_finish", {PrologArg::string(req.id)});
+  }
+  catch (const ReasonerError& e)
+  {
+    ROS_WARN("reasoner: finish(%s): %s", req.id.c_str(), e.what());
+  }
+  return true;
+}
+
+bool ReasonerServices::objectClassification(ObjectClassification::Request& req, ObjectClassification::Response& res)
+{
+  return answer(res, "object_classification", [&] {
+    for (const auto& a : reasoner_->objectClassification(req.object, req.object_type, req.manip_type))
+    {
+      ObjectClass m;
+      m.object = a.object;
+      m.object_type = a.object_type;
+      m.manip_type = a.manip_type;
+      res.solutions.push_back(m);
+    }
+  });
+}
+
+bool ReasonerServices::actionType(ActionType::Request& req, ActionType::Response& res)
+{
+  return answer(res, "action_type", [&] {
+    for (const auto& a : reasoner_->actionTypes(req.object, req.element, req.action))
+    {
+      ObjectAction m;
+      m.object = a.object;
+      m.element = a.element;
+      m.action = a.action;
+      res.solutions.push_back(m);
+    }
+  });
+}
+
+bool ReasonerServices::determineGoalRegion(DetermineGoalRegion::Request& req, DetermineGoalRegion::Response& res)
+{
+  return answer(res, "determine_goal_region", [&] { res.objects = reasoner_->determineGoalRegion(req.object); });
+}
+
+bool ReasonerServices::validRegion(ValidRegion::Request& req, ValidRegion::Response& res)
+{
+  return answer(res, "valid_region", [&] {
+    for (const auto& a : reasoner_->regionValidity(req.object, req.element, req.valid))
+    {
+      RegionValidity m;
+      m.object = a.object;
+      m.element = a.element;
+      m.valid = a.valid;
+      res.solutions.push_back(m);
+    }
+  });
+}
+
+bool ReasonerServices::manipulationRegions(ManipulationRegions::Request&, ManipulationRegions::Response& res)
+{
+  return answer(res, "manipulation_regions", [&] {
+    for (const auto& r : reasoner_->manipulationRegions())
+    {
+      ManipulationRegion m;
+      m.object = r.object;
+      m.element = r.element;
+      m.cx = r.local.cx;
+      m.cy = r.local.cy;
+      m.yaw = r.local.yaw;
+      m.hx = r.local.hx;
+      m.hy = r.local.hy;
+      res.regions.push_back(m);
+    }
+  });
+}
+
+bool ReasonerServices::taskKnowledge(TaskKnowledge::Request&, TaskKnowledge::Response& res)
+{
+  return answer(res, "task_knowledge", [&] {
+    const auto task = reasoner_->taskKnowledge();
+    res.robot = task.robot;
+    res.goal_radius = task.goal_radius;
+    res.max_push_force = task.max_push_force;
+    res.max_speed = task.max_speed;
+  });
+}
+
+bool ReasonerServices::updateWorld(UpdateWorld::Request& req, UpdateWorld::Response& res)
+{
+  return answer(res, "update_world", [&] {
+    core::WorldFacts world;
+    world.goal_x = req.goal_x;
+    world.goal_y = req.goal_y;
+    world.friction = req.friction;
+    world.gravity = req.gravity;
+    for (const auto& b : req.bodies)
+      world.bodies.push_back({b.name, b.x, b.y, b.yaw, b.half_x, b.half_y, b.half_z, b.mass, b.anchored != 0});
+    reasoner_->updateWorld(world);
+  });
+}
+
+bool ReasonerServices::loadScene(LoadScene::Request& req, LoadScene::Response& res)
+{
+  return answer(res, "load_scene", [&] {
+    reasoner_->loadScene(req.owl_file);
+    res.scene = reasoner_->sceneName();
+  });
+}
+
+void ReasonerServices::reapIdleQueries(const ros::TimerEvent&)
+{
+  try
+  {
+    const auto rows = PrologEngine::instance().solutions("query_server", "qs_reap", {PrologArg::var()});
+    if (!rows.empty())
+      if (const auto* n = std::get_if<double>(&rows[0][0]); n && *n > 0)
+        ROS_INFO("reasoner: finished %.0f idle queries", *n);
+  }
+  catch (const ReasonerError& e)
+  {
+    ROS_WARN("reasoner: reaping idle queries failed: %s", e.what());
+  }
+}
+
+}  // namespace ontological_planner

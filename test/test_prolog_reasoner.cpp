@@ -1,0 +1,165 @@
+// gtest of the in-process reasoner (ROS-free): the C++ face of the Prolog predicates.
+#include "ontological_planner/prolog_reasoner.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <memory>
+
+using namespace ontological_planner::core;
+
+namespace
+{
+const std::string kSource = SOURCE_DIR;
+
+WorldFacts paperRoomWorld(double car_x = 1.2)
+{
+  WorldFacts w;
+  w.bodies = {{"robot", -2.2, -1.2, 0.0, 0.2, 0.2, 0.2, 1.0, false},
+              {"car", car_x, 0.6, 0.0, 0.5, 0.25, 0.2, 2.0, false},
+              {"wall_north", 0.0, 2.1, 0.0, 3.2, 0.1, 0.3, 10.0, true},
+              {"wall_south", 0.0, -2.1, 0.0, 3.2, 0.1, 0.3, 10.0, true},
+              {"wall_east", 3.1, 0.0, 0.0, 0.1, 2.2, 0.3, 10.0, true},
+              {"wall_west", -3.1, 0.0, 0.0, 0.1, 2.2, 0.3, 10.0, true}};
+  w.goal_x = 1.2;
+  w.goal_y = 0.6;
+  w.friction = 0.5;
+  w.gravity = 9.81;
+  return w;
+}
+
+class PrologReasonerTest : public ::testing::Test
+{
+protected:
+  static void SetUpTestSuite()
+  {
+    reasoner_ = std::make_unique<PrologReasoner>(kSource + "/reasoner",
+                                                 std::vector<std::string>{kSource + "/owl/manipulation.owl"});
+  }
+  void SetUp() override
+  {
+    reasoner_->loadScene(kSource + "/scenes/paper_room/paper_room.owl");
+    reasoner_->updateWorld(paperRoomWorld());
+  }
+  static std::unique_ptr<PrologReasoner> reasoner_;
+};
+std::unique_ptr<PrologReasoner> PrologReasonerTest::reasoner_;
+}  // namespace
+
+TEST_F(PrologReasonerTest, ClassifiesTheCarAsConstrainedAndWallsAsFixed)
+{
+  const auto classes = reasoner_->objectClassification();
+  ASSERT_EQ(classes.size(), 5u);
+  for (const auto& c : classes)
+  {
+    if (c.object == "car")
+    {
+      EXPECT_EQ(c.object_type, "manipulatable");
+      EXPECT_EQ(c.manip_type, "constrained");
+    }
+    else
+      EXPECT_EQ(c.object_type, "fixed") << c.object;
+  }
+}
+
+TEST_F(PrologReasonerTest, FrontAndRearArePushable)
+{
+  std::vector<std::string> elements;
+  for (const auto& a : reasoner_->actionTypes())
+  {
+    EXPECT_EQ(a.action, "push");
+    elements.push_back(a.element);
+  }
+  std::sort(elements.begin(), elements.end());
+  EXPECT_EQ(elements, (std::vector<std::string>{"car_front", "car_rear"}));
+}
+
+TEST_F(PrologReasonerTest, RegionsAreInTheCarFrame)
+{
+  const auto regions = reasoner_->manipulationRegions();
+  ASSERT_EQ(regions.size(), 2u);
+  for (const auto& r : regions)
+  {
+    EXPECT_NEAR(std::abs(r.local.cx), 0.75, 1e-12);
+    EXPECT_NEAR(r.local.hx, 0.25, 1e-12);
+    EXPECT_NEAR(r.local.hy, 0.25, 1e-12);
+  }
+}
+
+TEST_F(PrologReasonerTest, GoalOccupancyFollowsTheWorld)
+{
+  EXPECT_EQ(reasoner_->goalOccupants(), std::vector<std::string>{"car"});
+  reasoner_->updateWorld(paperRoomWorld(0.2));
+  EXPECT_TRUE(reasoner_->goalOccupants().empty());
+  EXPECT_EQ(reasoner_->determineGoalRegion(""), std::vector<std::string>{"null"});
+}
+
+TEST_F(PrologReasonerTest, RegionAgainstWallIsInvalid)
+{
+  // car pushed to the east wall: its front region overlaps the wall
+  reasoner_->updateWorld(paperRoomWorld(2.4));
+  for (const auto& v : reasoner_->regionValidity())
+    EXPECT_EQ(v.valid, v.element != "car_front") << v.element;
+}
+
+TEST_F(PrologReasonerTest, TaskKnowledgeComesFromTheScene)
+{
+  const auto task = reasoner_->taskKnowledge();
+  EXPECT_EQ(task.robot, "robot");
+  EXPECT_DOUBLE_EQ(task.goal_radius, 0.35);
+  EXPECT_DOUBLE_EQ(task.max_push_force, 30.0);
+}
+
+TEST_F(PrologReasonerTest, BadWorldIsRejectedNamingTheBodyAndKeepsTheOldOne)
+{
+  auto world = paperRoomWorld(0.2);
+  world.bodies.push_back({"spaceship", 0, 0, 0, 1, 1, 1, 1, false});
+  try
+  {
+    reasoner_->updateWorld(world);
+    FAIL() << "update accepted";
+  }
+  catch (const ReasonerError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("spaceship"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(reasoner_->goalOccupants(), std::vector<std::string>{"car"});
+}
+
+TEST_F(PrologReasonerTest, UnknownObjectIsAnError)
+{
+  EXPECT_THROW(reasoner_->objectClassification("ufo", "", ""), ReasonerError);
+}
+
+TEST_F(PrologReasonerTest, BrokenOwlNamesTheFile)
+{
+  try
+  {
+    reasoner_->loadScene(kSource + "/owl/test/malformed/broken.owl");
+    FAIL() << "broken OWL accepted";
+  }
+  catch (const ReasonerError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("broken.owl"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(reasoner_->sceneName(), "paper_room");
+}
+
+TEST(PrologReasonerSetup, MissingModuleDirectoryIsNamed)
+{
+  try
+  {
+    PrologReasoner reasoner("/no/such/dir", {});
+    FAIL() << "constructed without modules";
+  }
+  catch (const ReasonerError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("/no/such/dir"), std::string::npos) << e.what();
+  }
+}
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
