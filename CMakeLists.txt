@@ -12,6 +12,8 @@ find_package(catkin REQUIRED COMPONENTS
   roscpp roslib std_msgs geometry_msgs nav_msgs visualization_msgs message_generation)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SWIPL REQUIRED swipl)
+find_package(urdfdom REQUIRED)
+find_package(yaml-cpp REQUIRED)
 
 catkin_python_setup()
 
@@ -33,6 +35,22 @@ target_include_directories(op_reasoning PUBLIC reasoner/include ${SWIPL_INCLUDE_
 target_link_directories(op_reasoning PUBLIC ${SWIPL_LIBRARY_DIRS})
 target_link_libraries(op_reasoning PUBLIC ${SWIPL_LIBRARIES})
 
+# ---------------------------------------------------------------- physics/knowledge/planning core (ROS-free)
+add_library(op_core
+  planner_node/src/scene.cpp)
+target_include_directories(op_core PUBLIC planner_node/include ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(op_core PUBLIC op_reasoning ${urdfdom_LIBRARIES} yaml-cpp)
+
+# ---------------------------------------------------------------- planner-side nodes
+add_library(op_ros
+  planner_node/src/ros_reasoner_client.cpp)
+target_include_directories(op_ros PUBLIC ${catkin_INCLUDE_DIRS})
+target_link_libraries(op_ros PUBLIC op_core ${catkin_LIBRARIES})
+add_dependencies(op_ros ${PROJECT_NAME}_generate_messages_cpp)
+
+add_executable(formulate_ontology planner_node/src/formulate_ontology_node.cpp)
+target_link_libraries(formulate_ontology op_ros)
+
 # ---------------------------------------------------------------- reasoner node
 add_executable(reasoner_node
   reasoner/src/reasoner_node.cpp
@@ -48,7 +66,7 @@ add_dependencies(reasoner_benchmark ${PROJECT_NAME}_generate_messages_cpp)
 
 catkin_install_python(PROGRAMS scripts/query scripts/reasoner_soak
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(TARGETS reasoner_node reasoner_benchmark op_reasoning
+install(TARGETS reasoner_node reasoner_benchmark formulate_ontology op_reasoning op_core op_ros
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
@@ -61,6 +79,10 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_prolog_reasoner test/test_prolog_reasoner.cpp)
   target_link_libraries(test_prolog_reasoner op_reasoning)
   target_compile_definitions(test_prolog_reasoner PRIVATE SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+  catkin_add_gtest(test_scene test/test_scene.cpp)
+  target_link_libraries(test_scene op_core gtest_main)
+  target_compile_definitions(test_scene PRIVATE SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
   catkin_run_tests_target(plunit reasoner plunit-reasoner.xml
     COMMAND "swipl ${CMAKE_CURRENT_SOURCE_DIR}/test/run_plunit.pl ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/plunit-reasoner.xml")

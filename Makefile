@@ -3,8 +3,8 @@
 #   make test   -- install what is missing, build, run every test (gtest, plunit, rdflib, rostest)
 SHELL := /bin/bash
 ROOT := $(abspath $(dir $(lastword $(MAKEFILE_LIST))))
-WS := $(ROOT)/build/ws
-OUT := $(ROOT)/build/demo
+WS := $(ROOT)/.build/ws
+OUT := $(ROOT)/.build/demo
 ENV := export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$$PATH; source $(WS)/devel/setup.bash
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 DEB_PACKAGES := $(shell grep -v '^\#' $(ROOT)/config/debian-packages.txt)
@@ -19,7 +19,9 @@ deps:
 	fi
 
 build: deps
-	@mkdir -p $(WS)/src && ln -sfn $(ROOT) $(WS)/src/ontological_planner
+	@# the workspace builds a copy of the sources: a link back into the repository would make the
+	@# package contain its own workspace, and rosrun/roslaunch would find every file twice
+	@mkdir -p $(WS)/src/ontological_planner && rsync -a --delete --exclude /.build --exclude /.git $(ROOT)/ $(WS)/src/ontological_planner/
 	cd $(WS) && export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$$PATH && \
 	  catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release -j2 > $(WS)/build.log 2>&1 || \
 	  { tail -40 $(WS)/build.log; echo "build failed: see $(WS)/build.log"; exit 1; }
@@ -45,4 +47,4 @@ benchmark: build
 	$(ENV) && $(ROOT)/scripts/benchmark_reasoner
 
 clean:
-	rm -rf $(ROOT)/build
+	rm -rf $(ROOT)/.build

@@ -1,0 +1,42 @@
+#ifndef ONTOLOGICAL_PLANNER_ROS_REASONER_CLIENT_H
+#define ONTOLOGICAL_PLANNER_ROS_REASONER_CLIENT_H
+
+#include "ontological_planner/reasoner.h"
+
+#include <ros/ros.h>
+
+#include <string>
+
+namespace ontological_planner
+{
+/**
+ * \brief core::Reasoner over ROS: the typed services of a reasoner node.
+ *
+ * Uses persistent connections; a call that fails (node gone, timeout) throws core::ReasonerError.
+ */
+class RosReasonerClient : public core::Reasoner
+{
+public:
+  /** \brief Waits up to wait_timeout for the node's services; throws core::ReasonerError naming the node. */
+  RosReasonerClient(ros::NodeHandle& nh, const std::string& reasoner_node, double wait_timeout);
+
+  void loadScene(const std::string& owl_file) override;
+  void updateWorld(const core::WorldFacts& world) override;
+  std::vector<core::ObjectClass> objectClassification() override;
+  std::vector<core::ObjectAction> actionTypes() override;
+  std::vector<core::ManipulationRegion> manipulationRegions() override;
+  std::vector<std::string> goalOccupants() override;
+  std::vector<core::RegionValidity> regionValidity() override;
+  core::TaskKnowledge taskKnowledge() override;
+
+private:
+  template <typename Srv>
+  typename Srv::Response call(const std::string& service, Srv srv);
+
+  ros::NodeHandle nh_;
+  std::string node_;
+};
+
+}  // namespace ontological_planner
+
+#endif

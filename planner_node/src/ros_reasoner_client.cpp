@@ -1,0 +1,113 @@
+#include "ontological_planner/ros_reasoner_client.h"
+
+#include <ontological_planner/ActionType.h>
+#include <ontological_planner/DetermineGoalRegion.h>
+#include <ontological_planner/LoadScene.h>
+#include <ontological_planner/ManipulationRegions.h>
+#include <ontological_planner/ObjectClassification.h>
+#include <ontological_planner/TaskKnowledge.h>
+#include <ontological_planner/UpdateWorld.h>
+#include <ontological_planner/ValidRegion.h>
+
+namespace ontological_planner
+{
+RosReasonerClient::RosReasonerClient(ros::NodeHandle& nh, const std::string& reasoner_node, double wait_timeout)
+  : nh_(nh), node_(reasoner_node)
+{
+  for (const char* service : {"load_scene", "update_world", "object_classification", "action_type",
+                              "manipulation_regions", "determine_goal_region", "valid_region", "task_knowledge"})
+    if (!ros::service::waitForService(node_ + "/" + service, ros::Duration(wait_timeout)))
+      throw core::ReasonerError("reasoner " + node_ + " not available: no service " + node_ + "/" + service +
+                                " after " + std::to_string(wait_timeout) + " s");
+}
+
+template <typename Srv>
+typename Srv::Response RosReasonerClient::call(const std::string& service, Srv srv)
+{
+  const std::string name = node_ + "/" + service;
+  if (!ros::service::call(name, srv))
+    throw core::ReasonerError("call to " + name + " failed (is the reasoner running?)");
+  if (!srv.response.ok)
+    throw core::ReasonerError(name + ": " + srv.response.message);
+  return srv.response;
+}
+
+void RosReasonerClient::loadScene(const std::string& owl_file)
+{
+  LoadScene srv;
+  srv.request.owl_file = owl_file;
+  call("load_scene", srv);
+}
+
+void RosReasonerClient::updateWorld(const core::WorldFacts& world)
+{
+  UpdateWorld srv;
+  for (const auto& b : world.bodies)
+  {
+    BodyFacts m;
+    m.name = b.name;
+    m.x = b.x;
+    m.y = b.y;
+    m.yaw = b.yaw;
+    m.half_x = b.half_x;
+    m.half_y = b.half_y;
+    m.half_z = b.half_z;
+    m.mass = b.mass;
+    m.anchored = b.anchored;
+    srv.request.bodies.push_back(m);
+  }
+  srv.request.goal_x = world.goal_x;
+  srv.request.goal_y = world.goal_y;
+  srv.request.friction = world.friction;
+  srv.request.gravity = world.gravity;
+  call("update_world", srv);
+}
+
+std::vector<core::ObjectClass> RosReasonerClient::objectClassification()
+{
+  std::vector<core::ObjectClass> result;
+  for (const auto& s : call("object_classification", ObjectClassification()).solutions)
+    result.push_back({s.object, s.object_type, s.manip_type});
+  return result;
+}
+
+std::vector<core::ObjectAction> RosReasonerClient::actionTypes()
+{
+  std::vector<core::ObjectAction> result;
+  for (const auto& s : call("action_type", ActionType()).solutions)
+    result.push_back({s.object, s.element, s.action});
+  return result;
+}
+
+std::vector<core::ManipulationRegion> RosReasonerClient::manipulationRegions()
+{
+  std::vector<core::ManipulationRegion> result;
+  for (const auto& r : call("manipulation_regions", ManipulationRegions()).regions)
+    result.push_back({r.object, r.element, {r.cx, r.cy, r.yaw, r.hx, r.hy}});
+  return result;
+}
+
+std::vector<std::string> RosReasonerClient::goalOccupants()
+{
+  std::vector<std::string> occupants;
+  for (const auto& o : call("determine_goal_region", DetermineGoalRegion()).objects)
+    if (o != "null")
+      occupants.push_back(o);
+  return occupants;
+}
+
+std::vector<core::RegionValidity> RosReasonerClient::regionValidity()
+{
+  std::vector<core::RegionValidity> result;
+  for (const auto& s : call("valid_region", ValidRegion()).solutions)
+    result.push_back({s.object, s.element, s.valid != 0});
+  return result;
+}
+
+core::TaskKnowledge RosReasonerClient::taskKnowledge()
+{
+  const auto r = call("task_knowledge", TaskKnowledge());
+  return {r.robot, r.goal_radius, r.max_push_force, r.max_speed};
+}
+
+}  // namespace ontological_planner

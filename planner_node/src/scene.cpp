@@ -1,0 +1,236 @@
+#include "ontological_planner/scene.h"
+
+#include <urdf_parser/urdf_parser.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+
+namespace ontological_planner::core
+{
+namespace
+{
+std::string directoryOf(const std::string& path)
+{
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? "." : path.substr(0, slash);
+}
+
+[[noreturn]] void fail(const std::string& file, const std::string& element, const std::string& problem)
+{
+  throw SceneError(file + ": " + element + ": " + problem);
+}
+
+template <typename T>
+T required(const YAML::Node& node, const std::string& key, const std::string& file, const std::string& element)
+{
+  const YAML::Node value = node[key];
+  if (!value)
+    fail(file, element, "missing '" + key + "'");
+  try
+  {
+    return value.as<T>();
+  }
+  catch (const YAML::Exception&)
+  {
+    fail(file, element + "." + key, "has the wrong type");
+  }
+}
+
+void readPose(const YAML::Node& node, const std::string& file, const std::string& element, BodyModel& body)
+{
+  const auto pose = required<std::vector<double>>(node, "pose", file, element);
+  if (pose.size() != 3)
+    fail(file, element + ".pose", "must be [x, y, yaw]");
+  body.x = pose[0];
+  body.y = pose[1];
+  body.yaw = pose[2];
+}
+
+/** Reads geometry, mass and anchoring of a one-link URDF (optionally fixed to a "world" link). */
+void readUrdf(const std::string& file, BodyModel& body)
+{
+  if (!std::ifstream(file).good())
+    fail(file, "body '" + body.name + "'", "URDF file not found");
+  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(file);
+  if (!model)
+    fail(file, "robot", "not a valid URDF");
+  urdf::LinkConstSharedPtr link = model->getRoot();
+  if (link && link->name == "world")
+  {
+    if (link->child_links.size() != 1 || !link->child_joints.front() ||
+        link->child_joints.front()->type != urdf::Joint::FIXED)
+      fail(file, "link 'world'", "must have exactly one child attached by a fixed joint");
+    body.anchored = true;
+    link = link->child_links.front();
+  }
+  if (!link)
+    fail(file, "robot", "has no link");
+  const std::string element = "link '" + link->name + "'";
+  if (!link->collision || !link->collision->geometry)
+    fail(file, element, "has no collision geometry");
+  const auto& geometry = *link->collision->geometry;
+  switch (geometry.type)
+  {
+    case urdf::Geometry::BOX:
+    {
+      const auto& box = static_cast<const urdf::Box&>(geometry);
+      body.shape.type = Shape::Type::Box;
+      body.shape.size_x = box.dim.x;
+      body.shape.size_y = box.dim.y;
+      body.shape.size_z = box.dim.z;
+      if (box.dim.x <= 0 || box.dim.y <= 0 || box.dim.z <= 0)
+        fail(file, element, "box size must be positive");
+      break;
+    }
+    case urdf::Geometry::SPHERE:
+      body.shape.type = Shape::Type::Sphere;
+      body.shape.radius = static_cast<const urdf::Sphere&>(geometry).radius;
+      if (body.shape.radius <= 0)
+        fail(file, element, "sphere radius must be positive");
+      break;
+    case urdf::Geometry::CYLINDER:
+    {
+      const auto& cylinder = static_cast<const urdf::Cylinder&>(geometry);
+      body.shape.type = Shape::Type::Cylinder;
+      body.shape.radius = cylinder.radius;
+      body.shape.length = cylinder.length;
+      if (cylinder.radius <= 0 || cylinder.length <= 0)
+        fail(file, element, "cylinder radius and length must be positive");
+      break;
+    }
+    default:
+      fail(file, element, "unsupported geometry (box, sphere or cylinder expected)");
+  }
+  if (!link->inertial)
+    fail(file, element, "has no <inertial> (mass missing)");
+  body.mass = link->inertial->mass;
+  if (!(body.mass > 0))
+    fail(file, element, "mass must be positive");
+}
+}  // namespace
+
+void Shape::halfExtents(double& hx, double& hy, double& hz) const
+{
+  switch (type)
+  {
+    case Type::Box:
+      hx = size_x / 2;
+      hy = size_y / 2;
+      hz = size_z / 2;
+      return;
+    case Type::Sphere:
+      hx = hy = hz = radius;
+      return;
+    case Type::Cylinder:
+      hx = hy = radius;
+      hz = length / 2;
+      return;
+  }
+}
+
+const BodyModel& Scene::body(const std::string& body_name) const
+{
+  for (const auto& b : bodies)
+    if (b.name == body_name)
+      return b;
+  throw SceneError("scene '" + name + "' has no body '" + body_name + "'");
+}
+
+WorldFacts Scene::initialWorldFacts() const
+{
+  WorldFacts facts;
+  for (const auto& b : bodies)
+  {
+    BodyFacts f;
+    f.name = b.name;
+    f.x = b.x;
+    f.y = b.y;
+    f.yaw = b.yaw;
+    b.shape.halfExtents(f.half_x, f.half_y, f.half_z);
+    f.mass = b.mass;
+    f.anchored = b.anchored;
+    facts.bodies.push_back(f);
+  }
+  facts.goal_x = goal_x;
+  facts.goal_y = goal_y;
+  facts.friction = physics.friction;
+  facts.gravity = physics.gravity;
+  return facts;
+}
+
+Scene loadScene(const std::string& file)
+{
+  YAML::Node root;
+  try
+  {
+    root = YAML::LoadFile(file);
+  }
+  catch (const YAML::BadFile&)
+  {
+    fail(file, "scene", "file not found");
+  }
+  catch (const YAML::Exception& e)
+  {
+    fail(file, "line " + std::to_string(e.mark.line + 1), std::string("YAML syntax error: ") + e.msg);
+  }
+  Scene scene;
+  scene.directory = directoryOf(file);
+  scene.name = required<std::string>(root, "name", file, "scene");
+  scene.owl_file = scene.directory + "/" + required<std::string>(root, "ontology", file, "scene");
+  if (!std::ifstream(scene.owl_file).good())
+    fail(file, "ontology", "OWL file '" + scene.owl_file + "' not found");
+
+  const YAML::Node bounds = root["bounds"];
+  if (!bounds)
+    fail(file, "scene", "missing 'bounds'");
+  const auto xs = required<std::vector<double>>(bounds, "x", file, "bounds");
+  const auto ys = required<std::vector<double>>(bounds, "y", file, "bounds");
+  if (xs.size() != 2 || ys.size() != 2 || xs[0] >= xs[1] || ys[0] >= ys[1])
+    fail(file, "bounds", "x and y must be [min, max] with min < max");
+  scene.x_min = xs[0];
+  scene.x_max = xs[1];
+  scene.y_min = ys[0];
+  scene.y_max = ys[1];
+
+  if (const YAML::Node physics = root["physics"])
+  {
+    scene.physics.friction = required<double>(physics, "friction", file, "physics");
+    scene.physics.gravity = required<double>(physics, "gravity", file, "physics");
+    scene.physics.step = required<double>(physics, "step", file, "physics");
+    scene.physics.cfm = required<double>(physics, "cfm", file, "physics");
+    scene.physics.erp = required<double>(physics, "erp", file, "physics");
+    if (scene.physics.friction < 0 || scene.physics.gravity <= 0 || scene.physics.step <= 0 || scene.physics.cfm < 0 ||
+        scene.physics.erp <= 0 || scene.physics.erp > 1)
+      fail(file, "physics", "friction >= 0, gravity > 0, step > 0, cfm >= 0 and 0 < erp <= 1 expected");
+  }
+  const auto goal = required<std::vector<double>>(root, "goal", file, "scene");
+  if (goal.size() != 2)
+    fail(file, "goal", "must be [x, y]");
+  scene.goal_x = goal[0];
+  scene.goal_y = goal[1];
+
+  const YAML::Node bodies = root["bodies"];
+  if (!bodies || !bodies.IsSequence() || bodies.size() == 0)
+    fail(file, "scene", "'bodies' must be a non-empty list");
+  std::set<std::string> names;
+  for (size_t i = 0; i < bodies.size(); ++i)
+  {
+    const std::string element = "bodies[" + std::to_string(i) + "]";
+    BodyModel body;
+    body.name = required<std::string>(bodies[i], "name", file, element);
+    const std::string named = "body '" + body.name + "'";
+    if (!names.insert(body.name).second)
+      fail(file, named, "appears twice");
+    body.urdf_file = scene.directory + "/" + required<std::string>(bodies[i], "urdf", file, named);
+    readPose(bodies[i], file, named, body);
+    if (body.x < scene.x_min || body.x > scene.x_max || body.y < scene.y_min || body.y > scene.y_max)
+      fail(file, named, "pose outside the world bounds");
+    readUrdf(body.urdf_file, body);
+    scene.bodies.push_back(body);
+  }
+  return scene;
+}
+
+}  // namespace ontological_planner::core

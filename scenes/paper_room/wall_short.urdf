@@ -1,0 +1,17 @@
+<?xml version="1.0"?>
+<!-- A room wall (0.2 x 4.4 x 0.6 m), anchored to the world by a fixed joint. -->
+<robot name="wall_short">
+  <link name="world"/>
+  <joint name="wall_short_anchor" type="fixed">
+    <parent link="world"/>
+    <child link="wall_short"/>
+  </joint>
+  <link name="wall_short">
+    <inertial>
+      <mass value="50.0"/>
+      <inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/>
+    </inertial>
+    <visual><geometry><box size="0.2 4.4 0.6"/></geometry></visual>
+    <collision><geometry><box size="0.2 4.4 0.6"/></geometry></collision>
+  </link>
+</robot>

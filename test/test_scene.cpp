@@ -1,0 +1,60 @@
+// gtest (ROS-free): scene files load, and each malformed file is rejected naming file, element and problem.
+#include "ontological_planner/scene.h"
+
+#include <gtest/gtest.h>
+
+using namespace ontological_planner::core;
+
+namespace
+{
+const std::string kSource = SOURCE_DIR;
+
+std::string errorOf(const std::string& scene_file)
+{
+  try
+  {
+    loadScene(kSource + "/test/scenes/bad/" + scene_file);
+  }
+  catch (const SceneError& e)
+  {
+    return e.what();
+  }
+  return "";
+}
+
+void expectContains(const std::string& text, const std::string& part)
+{
+  EXPECT_NE(text.find(part), std::string::npos) << "'" << part << "' not in: " << text;
+}
+}  // namespace
+
+TEST(Scene, PaperRoomLoads)
+{
+  const Scene scene = loadScene(kSource + "/scenes/paper_room/scene.yaml");
+  EXPECT_EQ(scene.name, "paper_room");
+  ASSERT_EQ(scene.bodies.size(), 6u);
+  const auto& car = scene.body("car");
+  EXPECT_EQ(car.shape.type, Shape::Type::Box);
+  EXPECT_DOUBLE_EQ(car.shape.size_x, 1.0);
+  EXPECT_DOUBLE_EQ(car.mass, 2.0);
+  EXPECT_FALSE(car.anchored);
+  EXPECT_TRUE(scene.body("wall_east").anchored);
+  EXPECT_EQ(scene.body("robot").shape.type, Shape::Type::Sphere);
+  const auto facts = scene.initialWorldFacts();
+  EXPECT_DOUBLE_EQ(facts.bodies[1].half_y, 0.25);
+  EXPECT_DOUBLE_EQ(facts.goal_x, 1.2);
+}
+
+TEST(Scene, MissingUrdf) { expectContains(errorOf("missing_urdf.yaml"), "no_such_car.urdf"); }
+TEST(Scene, UnknownGeometry) { expectContains(errorOf("unknown_geometry.yaml"), "unsupported geometry"); }
+TEST(Scene, MissingMass)
+{
+  const auto e = errorOf("missing_mass.yaml");
+  expectContains(e, "car_no_mass.urdf");
+  expectContains(e, "mass missing");
+}
+TEST(Scene, PoseOutsideBounds) { expectContains(errorOf("outside_bounds.yaml"), "body 'car': pose outside the world bounds"); }
+TEST(Scene, YamlSyntaxError) { expectContains(errorOf("syntax_error.yaml"), "YAML syntax error"); }
+TEST(Scene, MissingOwl) { expectContains(errorOf("missing_owl.yaml"), "nowhere.owl"); }
+TEST(Scene, DuplicateBody) { expectContains(errorOf("duplicate_body.yaml"), "body 'wall_north': appears twice"); }
+TEST(Scene, MissingFile) { expectContains(errorOf("no_such_scene.yaml"), "file not found"); }
