@@ -36,7 +36,8 @@ other terms as their quoted text, unbound variables as null.
 */
 
 :- dynamic config/4,                    % TimeLimit, IdleTimeout, MaxOpen, MaxSolutions
-           open_query/3.                % Id, State, LastUsed
+           open_query/3,                % Id, State, LastUsed
+           safe_goal_cache/1.           % Goal (numbervar'ed), proven safe
 
 :- meta_predicate timed(0).
 
@@ -126,8 +127,29 @@ check_safe(Goal) :-
     ->  fail_query("refused unsafe goal: ~w", [What])
     ;   true
     ),
-    catch(safe_goal(reasoner_user:Goal), E,
-          fail_query("refused unsafe goal: ~s", [message(E)])).
+    (   known_safe(Goal)
+    ->  true
+    ;   catch(safe_goal(reasoner_user:Goal), E,
+              fail_query("refused unsafe goal: ~s", [message(E)])),
+        remember_safe(Goal)
+    ).
+
+%   The sandbox's call-graph analysis costs milliseconds; goals already
+%   proven safe are remembered (up to 1000 distinct goals, as variants).
+
+known_safe(Goal) :-
+    copy_term(Goal, Key),
+    numbervars(Key, 0, _),
+    safe_goal_cache(Key).
+
+remember_safe(Goal) :-
+    copy_term(Goal, Key),
+    numbervars(Key, 0, _),
+    (   predicate_property(safe_goal_cache(_), number_of_clauses(N)), N >= 1000
+    ->  retractall(safe_goal_cache(_))
+    ;   true
+    ),
+    assertz(safe_goal_cache(Key)).
 
 %   library(sandbox) trusts the clauses of loaded modules, so it would let a
 %   query call the reasoner's own state-changing predicates or assert into

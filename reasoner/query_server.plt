@@ -69,3 +69,12 @@ test(finish_unknown_is_harmless) :-
     qs_finish("never-opened").
 
 :- end_tests(query_server).
+
+:- begin_tests(query_server_cache, [setup(load_fixture)]).
+
+test(cached_safe_goal_still_checks_other_goals) :-
+    qs_open("c1", all, "atom_length(abc, L)", ok, _), qs_finish("c1"),
+    qs_open("c2", all, "atom_length(abc, L)", ok, _), qs_finish("c2"),
+    qs_open("c3", all, "shell(ls)", error, _).
+
+:- end_tests(query_server_cache).
