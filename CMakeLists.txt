@@ -14,6 +14,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(SWIPL REQUIRED swipl)
 find_package(urdfdom REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(ompl REQUIRED)
+pkg_check_modules(ODE REQUIRED ode)
 
 catkin_python_setup()
 
@@ -37,9 +39,19 @@ target_link_libraries(op_reasoning PUBLIC ${SWIPL_LIBRARIES})
 
 # ---------------------------------------------------------------- physics/knowledge/planning core (ROS-free)
 add_library(op_core
-  planner_node/src/scene.cpp)
-target_include_directories(op_core PUBLIC planner_node/include ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(op_core PUBLIC op_reasoning ${urdfdom_LIBRARIES} yaml-cpp)
+  planner_node/src/scene.cpp
+  planner_node/src/planar_geometry.cpp
+  planner_node/src/abstract_knowledge.cpp
+  planner_node/src/knowledge_rules.cpp
+  planner_node/src/knowledge_instantiator.cpp
+  planner_node/src/physics_world.cpp
+  planner_node/src/world_state_space.cpp
+  planner_node/src/knowledge_propagator.cpp
+  planner_node/src/planning_setup.cpp)
+target_include_directories(op_core PUBLIC planner_node/include ${urdfdom_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS}
+  ${ODE_INCLUDE_DIRS} /usr/include/eigen3)
+target_compile_definitions(op_core PUBLIC ${ODE_CFLAGS_OTHER})
+target_link_libraries(op_core PUBLIC op_reasoning ${urdfdom_LIBRARIES} yaml-cpp ${OMPL_LIBRARIES} ${ODE_LIBRARIES})
 
 # ---------------------------------------------------------------- planner-side nodes
 add_library(op_ros
@@ -83,6 +95,12 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_scene test/test_scene.cpp)
   target_link_libraries(test_scene op_core gtest_main)
   target_compile_definitions(test_scene PRIVATE SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+  foreach(core_test test_physics test_knowledge_rules test_knowledge_instantiator)
+    catkin_add_gtest(${core_test} test/${core_test}.cpp)
+    target_link_libraries(${core_test} op_core gtest_main)
+    target_compile_definitions(${core_test} PRIVATE SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  endforeach()
 
   catkin_run_tests_target(plunit reasoner plunit-reasoner.xml
     COMMAND "swipl ${CMAKE_CURRENT_SOURCE_DIR}/test/run_plunit.pl ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/plunit-reasoner.xml")

@@ -1,0 +1,53 @@
+#ifndef ONTOLOGICAL_PLANNER_ABSTRACT_KNOWLEDGE_H
+#define ONTOLOGICAL_PLANNER_ABSTRACT_KNOWLEDGE_H
+
+#include "ontological_planner/reasoner.h"
+#include "ontological_planner/scene.h"
+
+#include <string>
+#include <vector>
+
+namespace ontological_planner::core
+{
+/** \brief How a body may be manipulated, as the reasoner classified it. */
+enum class BodyClass
+{
+  Robot,
+  Fixed,
+  Free,
+  Constrained
+};
+
+/** \brief A manipulation region of a body (object frame), with the index of its owner in Scene::bodies. */
+struct RegionModel
+{
+  size_t body{0};
+  std::string element;
+  PlanarBox local;
+};
+
+/**
+ * \brief The abstract knowledge K the planner uses, asked of the reasoner once per scene
+ * (FormulateOntology): body classes, manipulation regions, goal radius and robot limits.
+ * Indices follow Scene::bodies.
+ */
+struct AbstractKnowledge
+{
+  TaskKnowledge task;
+  size_t robot{0};
+  std::vector<BodyClass> classes;
+  std::vector<RegionModel> regions;
+
+  /** \brief Region indices of a body. */
+  std::vector<size_t> regionsOf(size_t body) const;
+};
+
+/**
+ * \brief FormulateOntology: loads the scene's individuals into the reasoner, sends the initial world and
+ * collects K. \throws ReasonerError (reasoner failure) or SceneError (scene and OWL disagree).
+ */
+AbstractKnowledge formulateOntology(Reasoner& reasoner, const Scene& scene);
+
+}  // namespace ontological_planner::core
+
+#endif

@@ -1,0 +1,64 @@
+#ifndef ONTOLOGICAL_PLANNER_KNOWLEDGE_INSTANTIATOR_H
+#define ONTOLOGICAL_PLANNER_KNOWLEDGE_INSTANTIATOR_H
+
+#include "ontological_planner/knowledge_rules.h"
+
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace ontological_planner::core
+{
+/**
+ * \brief xi: computes the instantiated knowledge kappa of a world state by asking the reasoner.
+ *
+ * A reasoner round trip per propagation step would dominate planning, so answers are cached by the
+ * discrete situation that determines them (which body overlaps which manipulation region, which body
+ * overlaps the goal region); the reasoner is asked again only when that situation changes. In Verify
+ * mode the reasoner is asked every time, as Algorithm 1 does, and disagreements with the cache are
+ * counted. Not thread-safe: one instantiator per planning thread.
+ */
+class KnowledgeInstantiator
+{
+public:
+  enum class Mode
+  {
+    Cached,
+    Verify
+  };
+
+  /** \brief Counters of the reasoner traffic. */
+  struct Statistics
+  {
+    size_t instantiations{0};
+    size_t reasoner_queries{0};
+    size_t cache_hits{0};
+    size_t mismatches{0};
+  };
+
+  KnowledgeInstantiator(Reasoner& reasoner, const Scene& scene, const AbstractKnowledge& knowledge, Mode mode);
+
+  /** \brief kappa for bodies at poses (indexed as Scene::bodies). */
+  std::shared_ptr<const InstantiatedKnowledge> instantiate(const std::vector<Pose2D>& poses);
+
+  /** \brief The discrete situation of poses, as a key: one character per region x body and per body. */
+  std::string situation(const std::vector<Pose2D>& poses) const;
+
+  const Statistics& statistics() const { return statistics_; }
+
+private:
+  std::shared_ptr<InstantiatedKnowledge> askReasoner(const std::vector<Pose2D>& poses);
+
+  Reasoner& reasoner_;
+  const Scene& scene_;
+  const AbstractKnowledge& knowledge_;
+  Mode mode_;
+  std::vector<PlanarBox> body_boxes_local_;  ///< bounding box of each body in its own frame
+  std::unordered_map<std::string, std::shared_ptr<const InstantiatedKnowledge>> cache_;
+  Statistics statistics_;
+};
+
+}  // namespace ontological_planner::core
+
+#endif

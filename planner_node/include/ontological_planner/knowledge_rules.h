@@ -1,0 +1,53 @@
+#ifndef ONTOLOGICAL_PLANNER_KNOWLEDGE_RULES_H
+#define ONTOLOGICAL_PLANNER_KNOWLEDGE_RULES_H
+
+#include "ontological_planner/abstract_knowledge.h"
+#include "ontological_planner/planar_geometry.h"
+
+#include <optional>
+#include <random>
+#include <vector>
+
+namespace ontological_planner::core
+{
+/**
+ * \brief Instantiated knowledge kappa_t of one world state: what the reasoner inferred at those poses.
+ */
+struct InstantiatedKnowledge
+{
+  std::vector<bool> region_valid;      ///< per AbstractKnowledge::regions (rule 4)
+  std::vector<size_t> goal_occupants;  ///< bodies overlapping the goal region
+};
+
+// The rules of the paper's section II-C, one function each. Rule 6 (a propagation with a forbidden
+// contact yields an invalid state) is PhysicsWorld::step's verdict, carried by the state's flag to
+// ContactValidityChecker.
+
+/** \brief Rule 4: a manipulation region occupied by another body is not valid (answer of valid_region/3). */
+bool regionValid(const InstantiatedKnowledge& kappa, size_t region);
+
+/** \brief Rule 5: a constrained body with no valid manipulation region is treated as fixed. */
+BodyClass effectiveClass(const AbstractKnowledge& k, const InstantiatedKnowledge& kappa, size_t body);
+
+/**
+ * \brief Rules 1-3: may the robot, at (robot_x, robot_y), touch body (at body_pose)?
+ * Fixed bodies never (1), free bodies always (2), constrained bodies only while the robot is inside one
+ * of their valid manipulation regions (3).
+ */
+bool collisionable(const AbstractKnowledge& k, const InstantiatedKnowledge& kappa, size_t body,
+                   const Pose2D& body_pose, double robot_x, double robot_y);
+
+/** \brief The body occupying the goal region that is constraint-oriented, if any. */
+std::optional<size_t> constrainedGoalOccupant(const AbstractKnowledge& k, const InstantiatedKnowledge& kappa);
+
+/**
+ * \brief Rule 7: while the goal is occupied by a constrained body, the bias target is one of its valid
+ * manipulation regions, chosen at random; none (standard goal bias) when the goal is free, when the
+ * occupier has no valid region, or once the robot is inside one of its valid regions.
+ */
+std::optional<size_t> biasRegion(const AbstractKnowledge& k, const InstantiatedKnowledge& kappa,
+                                 const std::vector<Pose2D>& poses, std::mt19937& rng);
+
+}  // namespace ontological_planner::core
+
+#endif

@@ -1,0 +1,86 @@
+#ifndef ONTOLOGICAL_PLANNER_PHYSICS_WORLD_H
+#define ONTOLOGICAL_PLANNER_PHYSICS_WORLD_H
+
+#include "ontological_planner/abstract_knowledge.h"
+#include "ontological_planner/planar_geometry.h"
+
+#include <ode/ode.h>
+
+#include <vector>
+
+namespace ontological_planner::core
+{
+/** \brief Decides, during a step, whether the robot may touch a body (the instantiated knowledge's rules). */
+class ContactPolicy
+{
+public:
+  virtual ~ContactPolicy() = default;
+  /** \brief May the robot touch body (index into Scene::bodies) at the current poses of world? */
+  virtual bool allowed(size_t body, const class PhysicsWorld& world) const = 0;
+};
+
+/**
+ * \brief The ODE world of a scene: planar dynamics, q_{t+1} = f(q_t, u_t).
+ *
+ * Anchored bodies are static geometry. Every other body moves in the plane with Coulomb floor friction
+ * (joint motors with force limit mu*m*g): constraint-oriented bodies on a slider along their allowed
+ * direction (the normal of their pushable parts), free ones on a planar joint; the robot is driven by a
+ * commanded planar velocity reached with at most its maximum push force.
+ *
+ * A world state is a vector of stateDimension() doubles: per dynamic body position (3), quaternion (4),
+ * linear (3) and angular (3) velocity, then the time. writeState/readState copy it bit for bit.
+ */
+class PhysicsWorld
+{
+public:
+  PhysicsWorld(const Scene& scene, const AbstractKnowledge& knowledge);
+  ~PhysicsWorld();
+  PhysicsWorld(const PhysicsWorld&) = delete;
+  PhysicsWorld& operator=(const PhysicsWorld&) = delete;
+
+  /** \brief Number of doubles of a world state. */
+  size_t stateDimension() const { return 13 * dynamic_.size() + 1; }
+  /** \brief Offset of a dynamic body's block in a state, or -1 for a static body. */
+  int stateOffset(size_t body) const { return offset_[body]; }
+  /** \brief The scene's initial state. */
+  std::vector<double> initialState() const;
+
+  void writeState(const double* state);
+  void readState(double* state) const;
+  /** \brief Planar poses of all bodies (Scene::bodies order) in a state. */
+  void poses(const double* state, std::vector<Pose2D>& out) const;
+  /** \brief Planar pose of a body in the ODE world now. */
+  Pose2D currentPose(size_t body) const;
+
+  /**
+   * \brief Advances one integration step with robot velocity command (vx, vy).
+   * \return false if the robot touched a body the policy forbids (the step still happened).
+   */
+  bool step(double vx, double vy, const ContactPolicy& policy);
+
+  double timeStep() const { return step_; }
+  size_t robot() const { return robot_; }
+
+private:
+  static void nearCallback(void* self, dGeomID a, dGeomID b);
+  void collide(dGeomID a, dGeomID b);
+
+  const Scene& scene_;
+  size_t robot_;
+  double step_, cfm_, erp_;
+  dWorldID world_{nullptr};
+  dSpaceID space_{nullptr};
+  dJointGroupID contacts_{nullptr};
+  dJointID robot_drive_{nullptr};
+  std::vector<dBodyID> bodies_;  ///< per scene body (nullptr when static)
+  std::vector<dGeomID> geoms_;
+  std::vector<size_t> dynamic_;  ///< scene indices of dynamic bodies
+  std::vector<int> offset_;
+  double time_{0.0};
+  const ContactPolicy* policy_{nullptr};
+  bool forbidden_contact_{false};
+};
+
+}  // namespace ontological_planner::core
+
+#endif

@@ -1,0 +1,34 @@
+#ifndef ONTOLOGICAL_PLANNER_PLANAR_GEOMETRY_H
+#define ONTOLOGICAL_PLANNER_PLANAR_GEOMETRY_H
+
+#include "ontological_planner/reasoner.h"
+
+namespace ontological_planner::core
+{
+/** \brief A planar pose. */
+struct Pose2D
+{
+  double x{0.0}, y{0.0}, yaw{0.0};
+};
+
+/** \brief Maps a box given in the frame of a body at pose to the world frame. */
+PlanarBox toWorld(const Pose2D& pose, const PlanarBox& local);
+
+/**
+ * \brief True when the interiors of two oriented boxes intersect (separating axes).
+ * Same tolerance (1e-9 m) as the reasoner's geometry module, so both agree on every situation.
+ */
+bool boxesOverlap(const PlanarBox& a, const PlanarBox& b);
+
+/** \brief True when a box and the disc of radius r centred at (cx, cy) intersect. */
+bool boxCircleOverlap(const PlanarBox& box, double cx, double cy, double r);
+
+/** \brief True when (x, y) lies in the box (boundary included). */
+bool pointInBox(double x, double y, const PlanarBox& box);
+
+/** \brief How far the box reaches into the disc: r minus the distance from the centre to the box (<= 0 when apart). */
+double circlePenetration(const PlanarBox& box, double cx, double cy, double r);
+
+}  // namespace ontological_planner::core
+
+#endif

@@ -1,0 +1,57 @@
+#ifndef ONTOLOGICAL_PLANNER_PLANNING_SETUP_H
+#define ONTOLOGICAL_PLANNER_PLANNING_SETUP_H
+
+#include "ontological_planner/knowledge_propagator.h"
+
+#include <ompl/control/SimpleSetup.h>
+
+#include <memory>
+
+namespace ontological_planner::core
+{
+/** \brief Options of a physics-based planning problem. */
+struct PlanningOptions
+{
+  bool use_knowledge{true};  ///< false: the paper's baseline (same physics, no kappa)
+  KnowledgeInstantiator::Mode knowledge_mode{KnowledgeInstantiator::Mode::Cached};
+  double propagation_step{0.05};     ///< s per OMPL propagation step (a multiple of the ODE step)
+  unsigned int min_control_steps{1};  ///< control duration bounds, in propagation steps
+  unsigned int max_control_steps{20};
+};
+
+/**
+ * \brief Everything one planning problem over a scene needs: K from the reasoner, the ODE world, the
+ * instantiator of kappa, and an OMPL control SimpleSetup wired with the world state space, planar
+ * velocity controls bounded by the robot's speed, the knowledge-aware propagator and the validity checker.
+ */
+class PlanningSetup
+{
+public:
+  /** \brief \throws ReasonerError or SceneError when the scene and its knowledge cannot be set up. */
+  PlanningSetup(const Scene& scene, Reasoner& reasoner, const PlanningOptions& options);
+
+  ompl::control::SimpleSetup& simpleSetup() { return *setup_; }
+  const ompl::control::SpaceInformationPtr& spaceInformation() const { return setup_->getSpaceInformation(); }
+  PhysicsWorld& physics() { return *physics_; }
+  const AbstractKnowledge& knowledge() const { return knowledge_; }
+  const Scene& scene() const { return scene_; }
+  const WorldStateSpace& stateSpace() const { return *space_; }
+  /** \brief nullptr in the baseline. */
+  KnowledgeInstantiator* instantiator() { return instantiator_.get(); }
+  const KnowledgePropagator& propagator() const { return *propagator_; }
+  /** \brief A state holding the scene's initial world. */
+  ompl::base::ScopedState<> initialState() const;
+
+private:
+  const Scene& scene_;
+  AbstractKnowledge knowledge_;
+  std::unique_ptr<PhysicsWorld> physics_;
+  std::unique_ptr<KnowledgeInstantiator> instantiator_;
+  std::shared_ptr<WorldStateSpace> space_;
+  std::shared_ptr<KnowledgePropagator> propagator_;
+  std::unique_ptr<ompl::control::SimpleSetup> setup_;
+};
+
+}  // namespace ontological_planner::core
+
+#endif

@@ -1,0 +1,38 @@
+#ifndef ONTOLOGICAL_PLANNER_WORLD_STATE_SPACE_H
+#define ONTOLOGICAL_PLANNER_WORLD_STATE_SPACE_H
+
+#include "ontological_planner/physics_world.h"
+
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+
+namespace ontological_planner::core
+{
+/**
+ * \brief OMPL state space of world states q_t = {s_0..s_n, t}: the PhysicsWorld state vector followed by
+ * one flag set when the propagation that produced the state made a forbidden contact.
+ *
+ * Distance counts only planar positions (robot and movable bodies); the default projection is the
+ * robot's (x, y), for KPIECE1, PDST and EST.
+ */
+class WorldStateSpace : public ompl::base::RealVectorStateSpace
+{
+public:
+  WorldStateSpace(const PhysicsWorld& physics, const Scene& scene, double max_speed);
+
+  double distance(const ompl::base::State* a, const ompl::base::State* b) const override;
+  void registerProjections() override;
+
+  /** \brief Index of the forbidden-contact flag. */
+  unsigned int flagIndex() const { return flag_; }
+  /** \brief Index of body's x coordinate (y follows), or -1 for a static body. */
+  int positionIndex(size_t body) const { return physics_.stateOffset(body); }
+
+private:
+  const PhysicsWorld& physics_;
+  unsigned int flag_;
+  std::vector<unsigned int> planar_;  ///< x indices of the dynamic bodies
+};
+
+}  // namespace ontological_planner::core
+
+#endif

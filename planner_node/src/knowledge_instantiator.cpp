@@ -1,0 +1,84 @@
+#include "ontological_planner/knowledge_instantiator.h"
+
+namespace ontological_planner::core
+{
+KnowledgeInstantiator::KnowledgeInstantiator(Reasoner& reasoner, const Scene& scene, const AbstractKnowledge& knowledge,
+                                             Mode mode)
+  : reasoner_(reasoner), scene_(scene), knowledge_(knowledge), mode_(mode)
+{
+  for (const auto& body : scene.bodies)
+  {
+    double hx, hy, hz;
+    body.shape.halfExtents(hx, hy, hz);
+    body_boxes_local_.push_back({0.0, 0.0, 0.0, hx, hy});
+  }
+}
+
+std::string KnowledgeInstantiator::situation(const std::vector<Pose2D>& poses) const
+{
+  std::vector<PlanarBox> boxes;
+  boxes.reserve(poses.size());
+  for (size_t b = 0; b < poses.size(); ++b)
+    boxes.push_back(toWorld(poses[b], body_boxes_local_[b]));
+  std::string key;
+  key.reserve(knowledge_.regions.size() * poses.size() + poses.size());
+  for (const auto& region : knowledge_.regions)
+  {
+    const PlanarBox world = toWorld(poses[region.body], region.local);
+    for (size_t b = 0; b < poses.size(); ++b)
+      key.push_back(b != region.body && b != knowledge_.robot && boxesOverlap(world, boxes[b]) ? '1' : '0');
+  }
+  const double r = knowledge_.task.goal_radius;
+  for (size_t b = 0; b < poses.size(); ++b)
+    key.push_back(b != knowledge_.robot && boxCircleOverlap(boxes[b], scene_.goal_x, scene_.goal_y, r) ? '1' : '0');
+  return key;
+}
+
+std::shared_ptr<const InstantiatedKnowledge> KnowledgeInstantiator::instantiate(const std::vector<Pose2D>& poses)
+{
+  ++statistics_.instantiations;
+  const std::string key = situation(poses);
+  const auto hit = cache_.find(key);
+  if (hit != cache_.end() && mode_ == Mode::Cached)
+  {
+    ++statistics_.cache_hits;
+    return hit->second;
+  }
+  auto answer = askReasoner(poses);
+  if (hit != cache_.end())
+  {
+    ++statistics_.cache_hits;
+    if (hit->second->region_valid != answer->region_valid || hit->second->goal_occupants != answer->goal_occupants)
+      ++statistics_.mismatches;
+    return hit->second;
+  }
+  cache_.emplace(key, answer);
+  return answer;
+}
+
+std::shared_ptr<InstantiatedKnowledge> KnowledgeInstantiator::askReasoner(const std::vector<Pose2D>& poses)
+{
+  ++statistics_.reasoner_queries;
+  WorldFacts facts = scene_.initialWorldFacts();
+  for (size_t b = 0; b < poses.size(); ++b)
+  {
+    facts.bodies[b].x = poses[b].x;
+    facts.bodies[b].y = poses[b].y;
+    facts.bodies[b].yaw = poses[b].yaw;
+  }
+  reasoner_.updateWorld(facts);
+  auto kappa = std::make_shared<InstantiatedKnowledge>();
+  kappa->region_valid.assign(knowledge_.regions.size(), false);
+  for (const auto& answer : reasoner_.regionValidity())
+    for (size_t r = 0; r < knowledge_.regions.size(); ++r)
+      if (knowledge_.regions[r].element == answer.element &&
+          scene_.bodies[knowledge_.regions[r].body].name == answer.object)
+        kappa->region_valid[r] = answer.valid;
+  for (const auto& name : reasoner_.goalOccupants())
+    for (size_t b = 0; b < scene_.bodies.size(); ++b)
+      if (scene_.bodies[b].name == name)
+        kappa->goal_occupants.push_back(b);
+  return kappa;
+}
+
+}  // namespace ontological_planner::core

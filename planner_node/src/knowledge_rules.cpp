@@ -1,0 +1,75 @@
+#include "ontological_planner/knowledge_rules.h"
+
+namespace ontological_planner::core
+{
+namespace
+{
+bool robotInValidRegionOf(const AbstractKnowledge& k, const InstantiatedKnowledge& kappa, size_t body,
+                          const Pose2D& body_pose, double robot_x, double robot_y)
+{
+  for (const size_t r : k.regionsOf(body))
+    if (regionValid(kappa, r) && pointInBox(robot_x, robot_y, toWorld(body_pose, k.regions[r].local)))
+      return true;
+  return false;
+}
+}  // namespace
+
+bool regionValid(const InstantiatedKnowledge& kappa, size_t region)
+{
+  return region < kappa.region_valid.size() && kappa.region_valid[region];
+}
+
+BodyClass effectiveClass(const AbstractKnowledge& k, const InstantiatedKnowledge& kappa, size_t body)
+{
+  const BodyClass c = k.classes[body];
+  if (c != BodyClass::Constrained)
+    return c;
+  for (const size_t r : k.regionsOf(body))
+    if (regionValid(kappa, r))
+      return c;
+  return BodyClass::Fixed;
+}
+
+bool collisionable(const AbstractKnowledge& k, const InstantiatedKnowledge& kappa, size_t body,
+                   const Pose2D& body_pose, double robot_x, double robot_y)
+{
+  switch (effectiveClass(k, kappa, body))
+  {
+    case BodyClass::Free:
+      return true;
+    case BodyClass::Constrained:
+      return robotInValidRegionOf(k, kappa, body, body_pose, robot_x, robot_y);
+    case BodyClass::Fixed:
+    case BodyClass::Robot:
+      return false;
+  }
+  return false;
+}
+
+std::optional<size_t> constrainedGoalOccupant(const AbstractKnowledge& k, const InstantiatedKnowledge& kappa)
+{
+  for (const size_t body : kappa.goal_occupants)
+    if (k.classes[body] == BodyClass::Constrained)
+      return body;
+  return std::nullopt;
+}
+
+std::optional<size_t> biasRegion(const AbstractKnowledge& k, const InstantiatedKnowledge& kappa,
+                                 const std::vector<Pose2D>& poses, std::mt19937& rng)
+{
+  const auto occupant = constrainedGoalOccupant(k, kappa);
+  if (!occupant)
+    return std::nullopt;
+  const Pose2D& robot = poses[k.robot];
+  if (robotInValidRegionOf(k, kappa, *occupant, poses[*occupant], robot.x, robot.y))
+    return std::nullopt;
+  std::vector<size_t> valid;
+  for (const size_t r : k.regionsOf(*occupant))
+    if (regionValid(kappa, r))
+      valid.push_back(r);
+  if (valid.empty())
+    return std::nullopt;
+  return valid[std::uniform_int_distribution<size_t>(0, valid.size() - 1)(rng)];
+}
+
+}  // namespace ontological_planner::core

@@ -1,0 +1,271 @@
+#include "ontological_planner/physics_world.h"
+
+#include <cmath>
+#include <mutex>
+
+namespace ontological_planner::core
+{
+namespace
+{
+constexpr int kMaxContacts = 4;
+constexpr double kBodyFriction = 0.3;  // body-body contact friction
+
+void initOde()
+{
+  static std::once_flag once;
+  std::call_once(once, [] { dInitODE2(0); });
+}
+
+dGeomID createGeom(dSpaceID space, const Shape& shape)
+{
+  switch (shape.type)
+  {
+    case Shape::Type::Box:
+      return dCreateBox(space, shape.size_x, shape.size_y, shape.size_z);
+    case Shape::Type::Sphere:
+      return dCreateSphere(space, shape.radius);
+    case Shape::Type::Cylinder:
+      return dCreateCylinder(space, shape.radius, shape.length);
+  }
+  return nullptr;
+}
+
+void setMass(dBodyID body, const BodyModel& model)
+{
+  dMass mass;
+  switch (model.shape.type)
+  {
+    case Shape::Type::Box:
+      dMassSetBoxTotal(&mass, model.mass, model.shape.size_x, model.shape.size_y, model.shape.size_z);
+      break;
+    case Shape::Type::Sphere:
+      dMassSetSphereTotal(&mass, model.mass, model.shape.radius);
+      break;
+    case Shape::Type::Cylinder:
+      dMassSetCylinderTotal(&mass, model.mass, 3, model.shape.radius, model.shape.length);
+      break;
+  }
+  dBodySetMass(body, &mass);
+}
+
+void yawQuaternion(double yaw, dQuaternion q)
+{
+  q[0] = std::cos(yaw / 2);
+  q[1] = 0.0;
+  q[2] = 0.0;
+  q[3] = std::sin(yaw / 2);
+}
+
+double quaternionYaw(const double* q)
+{
+  return std::atan2(2.0 * (q[0] * q[3] + q[1] * q[2]), 1.0 - 2.0 * (q[2] * q[2] + q[3] * q[3]));
+}
+}  // namespace
+
+PhysicsWorld::PhysicsWorld(const Scene& scene, const AbstractKnowledge& knowledge)
+  : scene_(scene)
+  , robot_(knowledge.robot)
+  , step_(scene.physics.step)
+  , cfm_(scene.physics.cfm)
+  , erp_(scene.physics.erp)
+{
+  initOde();
+  world_ = dWorldCreate();
+  space_ = dHashSpaceCreate(nullptr);
+  contacts_ = dJointGroupCreate(0);
+  dWorldSetGravity(world_, 0, 0, 0);  // planar: floor friction is modelled by joint motors
+  dWorldSetCFM(world_, cfm_);
+  dWorldSetERP(world_, erp_);
+  dWorldSetQuickStepNumIterations(world_, 20);
+
+  const double friction = scene.physics.friction * scene.physics.gravity;
+  offset_.assign(scene.bodies.size(), -1);
+  for (size_t i = 0; i < scene.bodies.size(); ++i)
+  {
+    const BodyModel& model = scene.bodies[i];
+    dGeomID geom = createGeom(space_, model.shape);
+    dGeomSetData(geom, reinterpret_cast<void*>(i));
+    geoms_.push_back(geom);
+    dQuaternion q;
+    yawQuaternion(model.yaw, q);
+    if (model.anchored)
+    {
+      dGeomSetPosition(geom, model.x, model.y, 0.0);
+      dGeomSetQuaternion(geom, q);
+      bodies_.push_back(nullptr);
+      continue;
+    }
+    dBodyID body = dBodyCreate(world_);
+    setMass(body, model);
+    dBodySetPosition(body, model.x, model.y, 0.0);
+    dBodySetQuaternion(body, q);
+    dGeomSetBody(geom, body);
+    bodies_.push_back(body);
+    offset_[i] = static_cast<int>(13 * dynamic_.size());
+    dynamic_.push_back(i);
+
+    const double slide_force = friction * model.mass;
+    const auto regions = knowledge.regionsOf(i);
+    if (i != robot_ && knowledge.classes[i] == BodyClass::Constrained && !regions.empty())
+    {
+      const double axis = model.yaw + knowledge.regions[regions.front()].local.yaw;
+      dJointID slider = dJointCreateSlider(world_, nullptr);
+      dJointAttach(slider, body, nullptr);
+      dJointSetSliderAxis(slider, std::cos(axis), std::sin(axis), 0.0);
+      dJointSetSliderParam(slider, dParamVel, 0.0);
+      dJointSetSliderParam(slider, dParamFMax, slide_force);
+      continue;
+    }
+    dJointID plane = dJointCreatePlane2D(world_, nullptr);
+    dJointAttach(plane, body, nullptr);
+    if (i == robot_)
+    {
+      robot_drive_ = plane;
+      dJointSetPlane2DXParam(plane, dParamFMax, knowledge.task.max_push_force);
+      dJointSetPlane2DYParam(plane, dParamFMax, knowledge.task.max_push_force);
+      dJointSetPlane2DAngleParam(plane, dParamFMax, 1e3);
+    }
+    else
+    {
+      double hx, hy, hz;
+      model.shape.halfExtents(hx, hy, hz);
+      dJointSetPlane2DXParam(plane, dParamFMax, slide_force);
+      dJointSetPlane2DYParam(plane, dParamFMax, slide_force);
+      dJointSetPlane2DAngleParam(plane, dParamFMax, slide_force * 0.5 * std::min(hx, hy));
+    }
+  }
+}
+
+PhysicsWorld::~PhysicsWorld()
+{
+  dJointGroupDestroy(contacts_);
+  dSpaceDestroy(space_);
+  dWorldDestroy(world_);
+}
+
+std::vector<double> PhysicsWorld::initialState() const
+{
+  std::vector<double> state(stateDimension(), 0.0);
+  for (const size_t i : dynamic_)
+  {
+    double* s = state.data() + offset_[i];
+    const BodyModel& model = scene_.bodies[i];
+    dQuaternion q;
+    yawQuaternion(model.yaw, q);
+    s[0] = model.x;
+    s[1] = model.y;
+    for (int k = 0; k < 4; ++k)
+      s[3 + k] = q[k];
+  }
+  return state;
+}
+
+void PhysicsWorld::writeState(const double* state)
+{
+  for (const size_t i : dynamic_)
+  {
+    const double* s = state + offset_[i];
+    dBodyID b = bodies_[i];
+    dBodySetPosition(b, s[0], s[1], s[2]);
+    dBodySetQuaternion(b, s + 3);
+    dBodySetLinearVel(b, s[7], s[8], s[9]);
+    dBodySetAngularVel(b, s[10], s[11], s[12]);
+  }
+  time_ = state[stateDimension() - 1];
+  dRandSetSeed(0);  // QuickStep reorders constraints with ODE's global RNG: same state, same future
+}
+
+void PhysicsWorld::readState(double* state) const
+{
+  for (const size_t i : dynamic_)
+  {
+    double* s = state + offset_[i];
+    dBodyID b = bodies_[i];
+    const dReal* p = dBodyGetPosition(b);
+    const dReal* q = dBodyGetQuaternion(b);
+    const dReal* v = dBodyGetLinearVel(b);
+    const dReal* w = dBodyGetAngularVel(b);
+    for (int k = 0; k < 3; ++k)
+    {
+      s[k] = p[k];
+      s[7 + k] = v[k];
+      s[10 + k] = w[k];
+    }
+    for (int k = 0; k < 4; ++k)
+      s[3 + k] = q[k];
+  }
+  state[stateDimension() - 1] = time_;
+}
+
+void PhysicsWorld::poses(const double* state, std::vector<Pose2D>& out) const
+{
+  out.resize(scene_.bodies.size());
+  for (size_t i = 0; i < scene_.bodies.size(); ++i)
+  {
+    if (offset_[i] < 0)
+      out[i] = {scene_.bodies[i].x, scene_.bodies[i].y, scene_.bodies[i].yaw};
+    else
+    {
+      const double* s = state + offset_[i];
+      out[i] = {s[0], s[1], quaternionYaw(s + 3)};
+    }
+  }
+}
+
+Pose2D PhysicsWorld::currentPose(size_t body) const
+{
+  if (!bodies_[body])
+    return {scene_.bodies[body].x, scene_.bodies[body].y, scene_.bodies[body].yaw};
+  const dReal* p = dBodyGetPosition(bodies_[body]);
+  return {p[0], p[1], quaternionYaw(dBodyGetQuaternion(bodies_[body]))};
+}
+
+bool PhysicsWorld::step(double vx, double vy, const ContactPolicy& policy)
+{
+  dJointSetPlane2DXParam(robot_drive_, dParamVel, vx);
+  dJointSetPlane2DYParam(robot_drive_, dParamVel, vy);
+  dJointSetPlane2DAngleParam(robot_drive_, dParamVel, 0.0);
+  policy_ = &policy;
+  forbidden_contact_ = false;
+  dSpaceCollide(space_, this, &PhysicsWorld::nearCallback);
+  dWorldQuickStep(world_, step_);
+  dJointGroupEmpty(contacts_);
+  time_ += step_;
+  return !forbidden_contact_;
+}
+
+void PhysicsWorld::nearCallback(void* self, dGeomID a, dGeomID b)
+{
+  static_cast<PhysicsWorld*>(self)->collide(a, b);
+}
+
+void PhysicsWorld::collide(dGeomID a, dGeomID b)
+{
+  dBodyID body_a = dGeomGetBody(a);
+  dBodyID body_b = dGeomGetBody(b);
+  if (!body_a && !body_b)
+    return;  // static against static: walls meeting at corners
+  dContact contact[kMaxContacts];
+  const int n = dCollide(a, b, kMaxContacts, &contact[0].geom, sizeof(dContact));
+  if (n == 0)
+    return;
+  const auto index_a = reinterpret_cast<size_t>(dGeomGetData(a));
+  const auto index_b = reinterpret_cast<size_t>(dGeomGetData(b));
+  if (index_a == robot_ || index_b == robot_)
+  {
+    const size_t other = index_a == robot_ ? index_b : index_a;
+    if (!policy_->allowed(other, *this))
+      forbidden_contact_ = true;
+  }
+  for (int k = 0; k < n; ++k)
+  {
+    contact[k].surface.mode = dContactSoftCFM | dContactSoftERP | dContactApprox1;
+    contact[k].surface.mu = kBodyFriction;
+    contact[k].surface.soft_cfm = cfm_;
+    contact[k].surface.soft_erp = erp_;
+    dJointID joint = dJointCreateContact(world_, contacts_, &contact[k]);
+    dJointAttach(joint, body_a, body_b);
+  }
+}
+
+}  // namespace ontological_planner::core

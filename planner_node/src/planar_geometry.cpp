@@ -1,0 +1,80 @@
+#include "ontological_planner/planar_geometry.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ontological_planner::core
+{
+namespace
+{
+constexpr double kTolerance = 1e-9;
+
+void project(const PlanarBox& b, double ux, double uy, double& lo, double& hi)
+{
+  const double centre = b.cx * ux + b.cy * uy;
+  const double c = std::cos(b.yaw), s = std::sin(b.yaw);
+  const double radius = b.hx * std::abs(c * ux + s * uy) + b.hy * std::abs(-s * ux + c * uy);
+  lo = centre - radius;
+  hi = centre + radius;
+}
+
+bool overlapOnAxis(const PlanarBox& a, const PlanarBox& b, double angle)
+{
+  const double ux = std::cos(angle), uy = std::sin(angle);
+  double a_lo, a_hi, b_lo, b_hi;
+  project(a, ux, uy, a_lo, a_hi);
+  project(b, ux, uy, b_lo, b_hi);
+  return a_lo < b_hi - kTolerance && b_lo < a_hi - kTolerance;
+}
+
+void localPoint(const PlanarBox& b, double x, double y, double& lx, double& ly)
+{
+  const double dx = x - b.cx, dy = y - b.cy;
+  const double c = std::cos(b.yaw), s = std::sin(b.yaw);
+  lx = c * dx + s * dy;
+  ly = -s * dx + c * dy;
+}
+
+double distanceToBox(const PlanarBox& box, double x, double y)
+{
+  double lx, ly;
+  localPoint(box, x, y, lx, ly);
+  const double qx = std::clamp(lx, -box.hx, box.hx), qy = std::clamp(ly, -box.hy, box.hy);
+  return std::hypot(lx - qx, ly - qy);
+}
+}  // namespace
+
+PlanarBox toWorld(const Pose2D& pose, const PlanarBox& local)
+{
+  const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
+  return {pose.x + c * local.cx - s * local.cy, pose.y + s * local.cx + c * local.cy, pose.yaw + local.yaw, local.hx,
+          local.hy};
+}
+
+bool boxesOverlap(const PlanarBox& a, const PlanarBox& b)
+{
+  for (const double angle : {a.yaw, a.yaw + M_PI / 2, b.yaw, b.yaw + M_PI / 2})
+    if (!overlapOnAxis(a, b, angle))
+      return false;
+  return true;
+}
+
+bool boxCircleOverlap(const PlanarBox& box, double cx, double cy, double r)
+{
+  const double d = distanceToBox(box, cx, cy);
+  return d * d < (r - kTolerance) * (r - kTolerance) && r > kTolerance;
+}
+
+bool pointInBox(double x, double y, const PlanarBox& box)
+{
+  double lx, ly;
+  localPoint(box, x, y, lx, ly);
+  return std::abs(lx) <= box.hx && std::abs(ly) <= box.hy;
+}
+
+double circlePenetration(const PlanarBox& box, double cx, double cy, double r)
+{
+  return r - distanceToBox(box, cx, cy);
+}
+
+}  // namespace ontological_planner::core

@@ -1,0 +1,90 @@
+#include "ontological_planner/world_state_space.h"
+
+#include <cmath>
+
+namespace ontological_planner::core
+{
+namespace
+{
+/** Projection of a world state on the robot's planar position. */
+class RobotPositionProjection : public ompl::base::ProjectionEvaluator
+{
+public:
+  RobotPositionProjection(const ompl::base::StateSpace* space, unsigned int x_index, double cell)
+    : ompl::base::ProjectionEvaluator(space), x_(x_index), cell_(cell)
+  {
+  }
+  unsigned int getDimension() const override { return 2; }
+  void defaultCellSizes() override { cellSizes_ = {cell_, cell_}; }
+  void project(const ompl::base::State* state, Eigen::Ref<Eigen::VectorXd> projection) const override
+  {
+    const double* v = state->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+    projection[0] = v[x_];
+    projection[1] = v[x_ + 1];
+  }
+
+private:
+  unsigned int x_;
+  double cell_;
+};
+}  // namespace
+
+WorldStateSpace::WorldStateSpace(const PhysicsWorld& physics, const Scene& scene, double max_speed)
+  : ompl::base::RealVectorStateSpace(static_cast<unsigned int>(physics.stateDimension() + 1))
+  , physics_(physics)
+  , flag_(static_cast<unsigned int>(physics.stateDimension()))
+{
+  setName("World" + getName());
+  ompl::base::RealVectorBounds bounds(getDimension());
+  const double v_max = std::max(10.0, 5 * max_speed);
+  for (size_t body = 0; body < scene.bodies.size(); ++body)
+  {
+    const int o = physics.stateOffset(body);
+    if (o < 0)
+      continue;
+    const auto u = static_cast<unsigned int>(o);
+    planar_.push_back(u);
+    bounds.setLow(u, scene.x_min);
+    bounds.setHigh(u, scene.x_max);
+    bounds.setLow(u + 1, scene.y_min);
+    bounds.setHigh(u + 1, scene.y_max);
+    bounds.setLow(u + 2, -1.0);
+    bounds.setHigh(u + 2, 1.0);
+    for (unsigned int k = 3; k < 7; ++k)
+    {
+      bounds.setLow(u + k, -1.0);
+      bounds.setHigh(u + k, 1.0);
+    }
+    for (unsigned int k = 7; k < 13; ++k)
+    {
+      bounds.setLow(u + k, -v_max * 10);
+      bounds.setHigh(u + k, v_max * 10);
+    }
+  }
+  bounds.setLow(flag_ - 1, 0.0);
+  bounds.setHigh(flag_ - 1, 1e9);
+  bounds.setLow(flag_, 0.0);
+  bounds.setHigh(flag_, 1.0);
+  setBounds(bounds);
+}
+
+double WorldStateSpace::distance(const ompl::base::State* a, const ompl::base::State* b) const
+{
+  const double* va = a->as<StateType>()->values;
+  const double* vb = b->as<StateType>()->values;
+  double sum = 0.0;
+  for (const unsigned int x : planar_)
+  {
+    const double dx = va[x] - vb[x], dy = va[x + 1] - vb[x + 1];
+    sum += dx * dx + dy * dy;
+  }
+  return std::sqrt(sum);
+}
+
+void WorldStateSpace::registerProjections()
+{
+  const auto x = static_cast<unsigned int>(physics_.stateOffset(physics_.robot()));
+  registerDefaultProjection(std::make_shared<RobotPositionProjection>(this, x, 0.25));
+}
+
+}  // namespace ontological_planner::core

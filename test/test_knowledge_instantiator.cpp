@@ -1,0 +1,102 @@
+// gtest (ROS-free): kappa from the reasoner, cached by discrete situation, equals asking every time.
+#include "core_fixture.h"
+
+#include <gtest/gtest.h>
+
+#include <ompl/util/RandomNumbers.h>
+
+using namespace test_support;
+
+namespace
+{
+/** A recorded run: random controls from the start, keeping every valid state reached. */
+std::vector<std::vector<Pose2D>> recordRun(PlanningSetup& setup, int propagations)
+{
+  const auto& si = setup.spaceInformation();
+  ompl::RNG rng(42);
+  ompl::base::ScopedState<> state = setup.initialState();
+  ompl::base::ScopedState<> next(si->getStateSpace());
+  ompl::control::Control* control = si->allocControl();
+  double* u = control->as<ompl::control::RealVectorControlSpace::ControlType>()->values;
+  std::vector<std::vector<Pose2D>> run;
+  const double speed = setup.knowledge().task.max_speed;
+  const size_t robot = setup.knowledge().robot;
+  for (int i = 0; i < propagations; ++i)
+  {
+    // steer towards the car's rear region half of the time, so that pushes happen
+    std::vector<Pose2D> poses;
+    setup.physics().poses(state->as<ompl::base::RealVectorStateSpace::StateType>()->values, poses);
+    const Pose2D& r = poses[robot];
+    if (rng.uniform01() < 0.5)
+    {
+      const double dx = 0.45 - r.x, dy = 0.6 - r.y, n = std::max(1e-9, std::hypot(dx, dy));
+      u[0] = speed * dx / n;
+      u[1] = speed * dy / n;
+    }
+    else
+    {
+      u[0] = rng.uniformReal(-speed, speed);
+      u[1] = rng.uniformReal(-speed, speed);
+    }
+    setup.propagator().propagate(state.get(), control, 0.2, next.get());
+    if (si->isValid(next.get()))
+    {
+      state = next;
+      setup.physics().poses(state->as<ompl::base::RealVectorStateSpace::StateType>()->values, poses);
+      run.push_back(poses);
+    }
+  }
+  si->freeControl(control);
+  return run;
+}
+}  // namespace
+
+TEST(KnowledgeInstantiator, CachedAndVerifiedKappaAgreeAlongARecordedRun)
+{
+  PlanningOptions options;
+  PlanningSetup setup(paperRoom(), reasoner(), options);
+  const auto run = recordRun(setup, 400);
+  ASSERT_GT(run.size(), 50u);
+
+  KnowledgeInstantiator cached(reasoner(), paperRoom(), setup.knowledge(), KnowledgeInstantiator::Mode::Cached);
+  KnowledgeInstantiator verified(reasoner(), paperRoom(), setup.knowledge(), KnowledgeInstantiator::Mode::Verify);
+  for (const auto& poses : run)
+  {
+    const auto a = cached.instantiate(poses);
+    const auto b = verified.instantiate(poses);
+    ASSERT_EQ(a->region_valid, b->region_valid);
+    ASSERT_EQ(a->goal_occupants, b->goal_occupants);
+  }
+  EXPECT_EQ(verified.statistics().mismatches, 0u);
+  EXPECT_EQ(verified.statistics().reasoner_queries, run.size());
+  EXPECT_LT(cached.statistics().reasoner_queries, run.size() / 4);
+  EXPECT_EQ(cached.statistics().cache_hits + cached.statistics().reasoner_queries, run.size());
+}
+
+TEST(KnowledgeInstantiator, SituationChangesWhenTheCarLeavesTheGoal)
+{
+  PlanningOptions options;
+  PlanningSetup setup(paperRoom(), reasoner(), options);
+  KnowledgeInstantiator k(reasoner(), paperRoom(), setup.knowledge(), KnowledgeInstantiator::Mode::Cached);
+  std::vector<Pose2D> poses;
+  setup.physics().poses(setup.initialState()->as<ompl::base::RealVectorStateSpace::StateType>()->values, poses);
+  const size_t car = bodyIndex(paperRoom(), "car");
+  const auto on_goal = k.instantiate(poses);
+  EXPECT_EQ(on_goal->goal_occupants, std::vector<size_t>{car});
+  poses[car].x = 0.2;
+  const auto off_goal = k.instantiate(poses);
+  EXPECT_TRUE(off_goal->goal_occupants.empty());
+  poses[car].x = 2.4;  // front region against the east wall
+  const auto jammed = k.instantiate(poses);
+  EXPECT_EQ(jammed->region_valid, (std::vector<bool>{false, true}));
+  EXPECT_EQ(k.statistics().reasoner_queries, 3u);
+}
+
+TEST(Baseline, NoKnowledgeIsComputed)
+{
+  PlanningOptions options;
+  options.use_knowledge = false;
+  PlanningSetup setup(paperRoom(), reasoner(), options);
+  EXPECT_EQ(setup.instantiator(), nullptr);
+  EXPECT_EQ(setup.propagator().knowledgeOf(setup.initialState().get()), nullptr);
+}
