@@ -44,7 +44,7 @@ demo: build
 	$(ENV) && $(ROOT)/scripts/demo $(OUT)
 
 benchmark: build
-	$(ENV) && $(ROOT)/scripts/benchmark_reasoner
+	$(ENV) && $(ROOT)/scripts/benchmark_micro
 
 clean:
 	rm -rf $(ROOT)/.build

@@ -1,0 +1,105 @@
+// Benchmark (prints numbers, asserts nothing): cost per ODE step of the knowledge-aware propagation versus
+// plain ODE collide + step + clear on the same world, and the share of it spent computing kappa.
+//   rosrun ontological_planner propagation_benchmark [propagations]
+#include "ontological_planner/planning_setup.h"
+#include "ontological_planner/prolog_reasoner.h"
+
+#include <ompl/control/spaces/RealVectorControlSpace.h>
+#include <ompl/util/RandomNumbers.h>
+#include <ros/package.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+using namespace ontological_planner::core;
+using Clock = std::chrono::steady_clock;
+
+namespace
+{
+class AllowEverything : public ContactPolicy
+{
+public:
+  bool allowed(size_t, const PhysicsWorld&) const override { return true; }
+};
+
+double seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  const int propagations = argc > 1 ? std::max(100, std::atoi(argv[1])) : 20000;
+  const std::string package = ros::package::getPath("ontological_planner");
+  PrologReasoner reasoner(package + "/reasoner", {package + "/owl/manipulation.owl"});
+  const Scene scene = loadScene(package + "/scenes/paper_room/scene.yaml");
+  PlanningOptions options;
+  PlanningSetup setup(scene, reasoner, options);
+  const auto& si = setup.spaceInformation();
+  const double duration = si->getPropagationStepSize();
+  const int steps_per_propagation = static_cast<int>(std::lround(duration / scene.physics.step));
+
+  // states and controls: a random walk from the start that heads for the car's rear region half of the
+  // time (so that pushes happen), restarting at the start after an invalid state
+  ompl::RNG rng(7);
+  std::vector<Pose2D> walk;
+  const size_t robot = setup.knowledge().robot;
+  std::vector<ompl::base::ScopedState<>> states;
+  std::vector<std::array<double, 2>> controls;
+  ompl::base::ScopedState<> state = setup.initialState(), next(si->getStateSpace());
+  ompl::control::Control* control = si->allocControl();
+  double* u = control->as<ompl::control::RealVectorControlSpace::ControlType>()->values;
+  const double v = setup.knowledge().task.max_speed;
+  for (int i = 0; i < propagations; ++i)
+  {
+    setup.physics().poses(state->as<ompl::base::RealVectorStateSpace::StateType>()->values, walk);
+    const double dx = 0.45 - walk[robot].x, dy = 0.6 - walk[robot].y, n = std::max(1e-9, std::hypot(dx, dy));
+    const bool towards_car = rng.uniform01() < 0.5;
+    u[0] = towards_car ? v * dx / n : rng.uniformReal(-v, v);
+    u[1] = towards_car ? v * dy / n : rng.uniformReal(-v, v);
+    states.push_back(state);
+    controls.push_back({u[0], u[1]});
+    setup.propagator().propagate(state.get(), control, duration, next.get());
+    state = si->isValid(next.get()) ? next : setup.initialState();
+  }
+
+  const AllowEverything allow;
+  PhysicsWorld& physics = setup.physics();
+  auto t0 = Clock::now();
+  for (int i = 0; i < propagations; ++i)
+  {
+    physics.writeState(states[i]->as<ompl::base::RealVectorStateSpace::StateType>()->values);
+    for (int s = 0; s < steps_per_propagation; ++s)
+      physics.step(controls[i][0], controls[i][1], allow);
+  }
+  const double raw = seconds(t0);
+
+  t0 = Clock::now();
+  for (int i = 0; i < propagations; ++i)
+  {
+    u[0] = controls[i][0];
+    u[1] = controls[i][1];
+    setup.propagator().propagate(states[i].get(), control, duration, next.get());
+  }
+  const double with_knowledge = seconds(t0);
+
+  std::vector<Pose2D> poses;
+  t0 = Clock::now();
+  for (int i = 0; i < propagations; ++i)
+  {
+    physics.poses(states[i]->as<ompl::base::RealVectorStateSpace::StateType>()->values, poses);
+    setup.instantiator()->instantiate(poses);
+  }
+  const double kappa = seconds(t0);
+  si->freeControl(control);
+
+  const double total_steps = static_cast<double>(propagations) * steps_per_propagation;
+  const auto& stats = setup.instantiator()->statistics();
+  std::printf("propagations %d x %d ODE steps (paper_room)\n", propagations, steps_per_propagation);
+  std::printf("raw ODE collide+step+clear      %.2f us/step\n", 1e6 * raw / total_steps);
+  std::printf("knowledge-aware propagation     %.2f us/step  (%.2fx raw)\n", 1e6 * with_knowledge / total_steps,
+              with_knowledge / raw);
+  std::printf("kappa share of propagation      %.1f %%\n", 100.0 * kappa / with_knowledge);
+  std::printf("reasoner queries %zu, cache hits %zu (%.2f %% hit rate)\n", stats.reasoner_queries, stats.cache_hits,
+              100.0 * static_cast<double>(stats.cache_hits) / static_cast<double>(stats.instantiations));
+  return 0;
+}
