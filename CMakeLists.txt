@@ -47,7 +47,9 @@ add_library(op_core
   planner_node/src/physics_world.cpp
   planner_node/src/world_state_space.cpp
   planner_node/src/knowledge_propagator.cpp
-  planner_node/src/planning_setup.cpp)
+  planner_node/src/planning_setup.cpp
+  planner_node/src/knowledge_goal.cpp
+  planner_node/src/motion_planner.cpp)
 target_include_directories(op_core PUBLIC planner_node/include ${urdfdom_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS}
   ${ODE_INCLUDE_DIRS} /usr/include/eigen3)
 target_compile_definitions(op_core PUBLIC ${ODE_CFLAGS_OTHER})

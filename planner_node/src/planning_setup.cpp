@@ -12,7 +12,7 @@ PlanningSetup::PlanningSetup(const Scene& scene, Reasoner& reasoner, const Plann
   physics_ = std::make_unique<PhysicsWorld>(scene, knowledge_);
   if (options.use_knowledge)
     instantiator_ = std::make_unique<KnowledgeInstantiator>(reasoner, scene, knowledge_, options.knowledge_mode);
-  space_ = std::make_shared<WorldStateSpace>(*physics_, scene, knowledge_.task.max_speed);
+  space_ = std::make_shared<WorldStateSpace>(*physics_, scene, knowledge_.task.max_speed, options.projection_cell);
   auto controls = std::make_shared<ompl::control::RealVectorControlSpace>(space_, 2);
   ompl::base::RealVectorBounds bounds(2);
   bounds.setLow(-knowledge_.task.max_speed);

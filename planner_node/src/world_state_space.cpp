@@ -29,10 +29,12 @@ private:
 };
 }  // namespace
 
-WorldStateSpace::WorldStateSpace(const PhysicsWorld& physics, const Scene& scene, double max_speed)
+WorldStateSpace::WorldStateSpace(const PhysicsWorld& physics, const Scene& scene, double max_speed,
+                                 double projection_cell)
   : ompl::base::RealVectorStateSpace(static_cast<unsigned int>(physics.stateDimension() + 1))
   , physics_(physics)
   , flag_(static_cast<unsigned int>(physics.stateDimension()))
+  , projection_cell_(projection_cell)
 {
   setName("World" + getName());
   ompl::base::RealVectorBounds bounds(getDimension());
@@ -84,7 +86,7 @@ double WorldStateSpace::distance(const ompl::base::State* a, const ompl::base::S
 void WorldStateSpace::registerProjections()
 {
   const auto x = static_cast<unsigned int>(physics_.stateOffset(physics_.robot()));
-  registerDefaultProjection(std::make_shared<RobotPositionProjection>(this, x, 0.25));
+  registerDefaultProjection(std::make_shared<RobotPositionProjection>(this, x, projection_cell_));
 }
 
 }  // namespace ontological_planner::core

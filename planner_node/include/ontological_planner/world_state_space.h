@@ -17,7 +17,7 @@ namespace ontological_planner::core
 class WorldStateSpace : public ompl::base::RealVectorStateSpace
 {
 public:
-  WorldStateSpace(const PhysicsWorld& physics, const Scene& scene, double max_speed);
+  WorldStateSpace(const PhysicsWorld& physics, const Scene& scene, double max_speed, double projection_cell);
 
   double distance(const ompl::base::State* a, const ompl::base::State* b) const override;
   void registerProjections() override;
@@ -30,6 +30,7 @@ public:
 private:
   const PhysicsWorld& physics_;
   unsigned int flag_;
+  double projection_cell_;
   std::vector<unsigned int> planar_;  ///< x indices of the dynamic bodies
 };
 

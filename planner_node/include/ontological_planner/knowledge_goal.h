@@ -1,0 +1,71 @@
+#ifndef ONTOLOGICAL_PLANNER_KNOWLEDGE_GOAL_H
+#define ONTOLOGICAL_PLANNER_KNOWLEDGE_GOAL_H
+
+#include "ontological_planner/planning_setup.h"
+
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <mutex>
+#include <random>
+
+namespace ontological_planner::core
+{
+/**
+ * \brief The goal region Q_goal: the robot within the goal radius of the goal and no body on the goal
+ * region. With knowledge (section II-C, rule 7) the planner is guided, through both channels planners use:
+ *
+ *  - distanceGoal (KPIECE1, PDST, EST, SST): while a constraint-oriented body occupies the goal, the distance
+ *    of the robot to one of that body's valid manipulation regions (chosen at random per run) plus how
+ *    deep the body still reaches into the goal region (pushing progress); once the goal is free, the
+ *    distance of the robot to the goal;
+ *  - sampleGoal (RRT): the best state seen so far (the furthest push) with the robot placed in the bias
+ *    region, or inside the goal circle once the goal is free.
+ *
+ * Without knowledge (the baseline): distance of the robot to the goal and samples in the goal circle
+ * with the bodies at their initial poses.
+ */
+class KnowledgeGoal : public ompl::base::GoalSampleableRegion
+{
+public:
+  KnowledgeGoal(const ompl::base::SpaceInformationPtr& si, PlanningSetup& setup, unsigned int seed);
+  ~KnowledgeGoal() override;
+
+  bool isSatisfied(const ompl::base::State* state, double* distance) const override;
+  bool isSatisfied(const ompl::base::State* state) const override { return isSatisfied(state, nullptr); }
+  double distanceGoal(const ompl::base::State* state) const override;
+  void sampleGoal(ompl::base::State* state) const override;
+  unsigned int maxSampleCount() const override { return std::numeric_limits<unsigned int>::max(); }
+
+  /** \brief True when no body overlaps the goal region at poses. */
+  bool goalRegionFree(const std::vector<Pose2D>& poses) const;
+  /** \brief How deep body reaches into the goal region at poses (<= 0 when it does not). */
+  double goalPenetration(const std::vector<Pose2D>& poses, size_t body) const;
+  /**
+   * \brief The manipulation region the robot should be in, in this state: the bias target of rule 7, or
+   * while pushing the valid region of the goal occupier the robot is in; none when the goal is not
+   * occupied by a constrained body (or it has no valid region).
+   */
+  std::optional<size_t> pushRegion(const ompl::base::State* state) const;
+
+private:
+  double robotDistanceToGoal(const std::vector<Pose2D>& poses) const;
+  /** pushRegion for poses_ (already read) and their kappa. */
+  std::optional<size_t> pushRegion(const InstantiatedKnowledge& kappa) const;
+
+  PlanningSetup& setup_;
+  const Scene& scene_;
+  const AbstractKnowledge& knowledge_;
+  unsigned int seed_;
+  unsigned int robot_x_;
+  std::vector<PlanarBox> local_boxes_;
+  mutable std::vector<Pose2D> poses_;
+  mutable ompl::RNG rng_;
+  mutable std::mutex best_mutex_;
+  mutable ompl::base::State* best_;
+  mutable double best_distance_;
+};
+
+}  // namespace ontological_planner::core
+
+#endif

@@ -1,0 +1,77 @@
+#ifndef ONTOLOGICAL_PLANNER_MOTION_PLANNER_H
+#define ONTOLOGICAL_PLANNER_MOTION_PLANNER_H
+
+#include "ontological_planner/knowledge_goal.h"
+
+#include <ompl/base/Planner.h>
+
+#include <string>
+#include <vector>
+
+namespace ontological_planner::core
+{
+/** \brief Parameters of the control planners (ROS parameters of the planner node). */
+struct PlannerParameters
+{
+  double goal_bias{0.05};             ///< probability of expanding towards the goal (all five planners)
+  double propagation_step{0.05};      ///< s per propagation step
+  unsigned int min_control_steps{1};  ///< shortest control duration, in propagation steps
+  unsigned int max_control_steps{20}; ///< longest control duration, in propagation steps
+  double projection_cell{0.25};       ///< m, cell size of the robot-position projection (KPIECE1, PDST, EST)
+};
+
+/** \brief A planning request. */
+struct PlanRequest
+{
+  std::string planner{"KPIECE1"};  ///< KPIECE1, RRT, PDST, SST or EST
+  double time_limit{10.0};         ///< s
+  unsigned int seed{1};
+  bool use_knowledge{true};
+  PlannerParameters parameters;
+};
+
+/** \brief The outcome of Algorithm 1, with the re-simulated solution. */
+struct PlanResult
+{
+  bool success{false};  ///< an exact solution that re-simulates to the goal without forbidden contact
+  bool exact{false};    ///< the planner reported an exact solution
+  std::string message;
+  double planning_time{0.0};
+  unsigned int tree_states{0};
+  std::vector<double> times;                      ///< time of each trajectory sample
+  std::vector<std::vector<Pose2D>> trajectory;    ///< poses of all bodies (Scene::bodies order) per sample
+  std::vector<std::pair<Pose2D, Pose2D>> tree;    ///< robot positions of each tree edge
+  KnowledgeInstantiator::Statistics knowledge;    ///< reasoner traffic while planning (zeros in the baseline)
+};
+
+/** \brief Names of the planners create() knows. */
+const std::vector<std::string>& plannerNames();
+
+/** \brief Creates a planner by name with its parameters. \throws std::invalid_argument for an unknown name. */
+ompl::base::PlannerPtr createPlanner(const std::string& name, const ompl::control::SpaceInformationPtr& si,
+                                     const PlannerParameters& parameters);
+
+/**
+ * \brief The smart motion planner (Algorithm 1) for one scene: ReadTheWorld was loadScene, FormulateOntology
+ * happens per request; OMPL grows the tree through KnowledgePropagator and KnowledgeGoal; the solution is
+ * re-simulated from the start in a fresh physics world before it is reported.
+ */
+class MotionPlanner
+{
+public:
+  MotionPlanner(const Scene& scene, Reasoner& reasoner) : scene_(scene), reasoner_(reasoner) {}
+
+  /** \brief Plans; bad requests and reasoner failures give success=false with a message (no throw). */
+  PlanResult plan(const PlanRequest& request);
+
+private:
+  /** Re-simulates controls from the start in a fresh world; fills the trajectory; "" or what went wrong. */
+  std::string resimulate(const PlanRequest& request, const ompl::control::PathControl& path, PlanResult& result);
+
+  const Scene& scene_;
+  Reasoner& reasoner_;
+};
+
+}  // namespace ontological_planner::core
+
+#endif

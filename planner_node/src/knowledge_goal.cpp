@@ -1,0 +1,154 @@
+#include "ontological_planner/knowledge_goal.h"
+
+#include <cmath>
+
+namespace ontological_planner::core
+{
+namespace
+{
+const double* values(const ompl::base::State* s)
+{
+  return s->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+}
+double* values(ompl::base::State* s)
+{
+  return s->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+}
+}  // namespace
+
+KnowledgeGoal::KnowledgeGoal(const ompl::base::SpaceInformationPtr& si, PlanningSetup& setup, unsigned int seed)
+  : ompl::base::GoalSampleableRegion(si)
+  , setup_(setup)
+  , scene_(setup.scene())
+  , knowledge_(setup.knowledge())
+  , seed_(seed)
+  , robot_x_(static_cast<unsigned int>(setup.stateSpace().positionIndex(setup.knowledge().robot)))
+  , best_(si->allocState())
+  , best_distance_(std::numeric_limits<double>::infinity())
+{
+  setThreshold(0.0);
+  for (const auto& body : scene_.bodies)
+  {
+    double hx, hy, hz;
+    body.shape.halfExtents(hx, hy, hz);
+    local_boxes_.push_back({0, 0, 0, hx, hy});
+  }
+  rng_.setLocalSeed(seed);
+  si->copyState(best_, setup.initialState().get());
+}
+
+KnowledgeGoal::~KnowledgeGoal()
+{
+  si_->freeState(best_);
+}
+
+bool KnowledgeGoal::goalRegionFree(const std::vector<Pose2D>& poses) const
+{
+  for (size_t b = 0; b < poses.size(); ++b)
+    if (b != knowledge_.robot &&
+        boxCircleOverlap(toWorld(poses[b], local_boxes_[b]), scene_.goal_x, scene_.goal_y, knowledge_.task.goal_radius))
+      return false;
+  return true;
+}
+
+double KnowledgeGoal::goalPenetration(const std::vector<Pose2D>& poses, size_t body) const
+{
+  return circlePenetration(toWorld(poses[body], local_boxes_[body]), scene_.goal_x, scene_.goal_y,
+                           knowledge_.task.goal_radius);
+}
+
+double KnowledgeGoal::robotDistanceToGoal(const std::vector<Pose2D>& poses) const
+{
+  const Pose2D& r = poses[knowledge_.robot];
+  return std::max(0.0, std::hypot(r.x - scene_.goal_x, r.y - scene_.goal_y) - knowledge_.task.goal_radius);
+}
+
+std::optional<size_t> KnowledgeGoal::pushRegion(const InstantiatedKnowledge& kappa) const
+{
+  const auto occupant = constrainedGoalOccupant(knowledge_, kappa);
+  if (!occupant)
+    return std::nullopt;
+  std::mt19937 choice(seed_);  // the same random choice for every state of this run
+  if (const auto target = biasRegion(knowledge_, kappa, poses_, choice))
+    return target;
+  const Pose2D& robot = poses_[knowledge_.robot];
+  for (const size_t r : knowledge_.regionsOf(*occupant))
+    if (regionValid(kappa, r) &&
+        pointInBox(robot.x, robot.y, toWorld(poses_[*occupant], knowledge_.regions[r].local)))
+      return r;
+  return std::nullopt;
+}
+
+std::optional<size_t> KnowledgeGoal::pushRegion(const ompl::base::State* state) const
+{
+  const auto kappa = setup_.propagator().knowledgeOf(state);
+  if (!kappa)
+    return std::nullopt;
+  setup_.physics().poses(values(state), poses_);
+  return pushRegion(*kappa);
+}
+
+double KnowledgeGoal::distanceGoal(const ompl::base::State* state) const
+{
+  const auto kappa = setup_.propagator().knowledgeOf(state);
+  setup_.physics().poses(values(state), poses_);
+  const auto occupant = kappa ? constrainedGoalOccupant(knowledge_, *kappa) : std::nullopt;
+  if (!occupant)
+    return robotDistanceToGoal(poses_);
+  const double progress = std::max(0.0, goalPenetration(poses_, *occupant));
+  const auto region = pushRegion(*kappa);
+  if (!region)
+    return progress + robotDistanceToGoal(poses_);
+  const Pose2D& robot = poses_[knowledge_.robot];
+  const PlanarBox box = toWorld(poses_[*occupant], knowledge_.regions[*region].local);
+  return progress + (pointInBox(robot.x, robot.y, box) ? 0.0 : std::hypot(robot.x - box.cx, robot.y - box.cy));
+}
+
+bool KnowledgeGoal::isSatisfied(const ompl::base::State* state, double* distance) const
+{
+  const double d = distanceGoal(state);
+  if (distance)
+    *distance = d;
+  {
+    std::lock_guard<std::mutex> lock(best_mutex_);
+    if (d < best_distance_ && si_->isValid(state))
+    {
+      best_distance_ = d;
+      si_->copyState(best_, state);
+    }
+  }
+  setup_.physics().poses(values(state), poses_);
+  return robotDistanceToGoal(poses_) <= 0.0 && goalRegionFree(poses_);
+}
+
+void KnowledgeGoal::sampleGoal(ompl::base::State* state) const
+{
+  std::optional<size_t> target;
+  {
+    std::lock_guard<std::mutex> lock(best_mutex_);
+    if (setup_.instantiator())
+    {
+      si_->copyState(state, best_);
+      target = pushRegion(best_);
+    }
+    else
+      si_->copyState(state, setup_.initialState().get());
+  }
+  setup_.physics().poses(values(state), poses_);
+  double* v = values(state);
+  if (target)
+  {
+    const RegionModel& region = knowledge_.regions[*target];
+    const PlanarBox box = toWorld(poses_[region.body], region.local);
+    const double lx = rng_.uniformReal(-box.hx, box.hx), ly = rng_.uniformReal(-box.hy, box.hy);
+    v[robot_x_] = box.cx + std::cos(box.yaw) * lx - std::sin(box.yaw) * ly;
+    v[robot_x_ + 1] = box.cy + std::sin(box.yaw) * lx + std::cos(box.yaw) * ly;
+    return;
+  }
+  const double angle = rng_.uniformReal(0, 2 * M_PI);
+  const double radius = knowledge_.task.goal_radius * std::sqrt(rng_.uniform01());
+  v[robot_x_] = scene_.goal_x + radius * std::cos(angle);
+  v[robot_x_ + 1] = scene_.goal_y + radius * std::sin(angle);
+}
+
+}  // namespace ontological_planner::core

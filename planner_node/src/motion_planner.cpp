@@ -1,0 +1,186 @@
+#include "ontological_planner/motion_planner.h"
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/control/PathControl.h>
+#include <ompl/control/planners/est/EST.h>
+#include <ompl/control/planners/kpiece/KPIECE1.h>
+#include <ompl/control/planners/pdst/PDST.h>
+#include <ompl/control/planners/rrt/RRT.h>
+#include <ompl/control/planners/sst/SST.h>
+#include <ompl/util/Console.h>
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+namespace ontological_planner::core
+{
+namespace
+{
+PlanningOptions optionsOf(const PlanRequest& request)
+{
+  PlanningOptions options;
+  options.use_knowledge = request.use_knowledge;
+  options.propagation_step = request.parameters.propagation_step;
+  options.min_control_steps = request.parameters.min_control_steps;
+  options.max_control_steps = request.parameters.max_control_steps;
+  options.projection_cell = request.parameters.projection_cell;
+  return options;
+}
+
+const double* values(const ompl::base::State* s)
+{
+  return s->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+}
+
+/** Seeds every OMPL RNG created from now on (the planner's, the samplers'); OMPL warns after the first time. */
+void seedOmpl(unsigned int seed)
+{
+  const auto level = ompl::msg::getLogLevel();
+  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+  ompl::RNG::setSeed(seed == 0 ? 1 : seed);
+  ompl::msg::setLogLevel(level);
+}
+}  // namespace
+
+const std::vector<std::string>& plannerNames()
+{
+  static const std::vector<std::string> names{"KPIECE1", "RRT", "PDST", "SST", "EST"};
+  return names;
+}
+
+ompl::base::PlannerPtr createPlanner(const std::string& name, const ompl::control::SpaceInformationPtr& si,
+                                     const PlannerParameters& p)
+{
+  if (name == "KPIECE1")
+  {
+    auto planner = std::make_shared<ompl::control::KPIECE1>(si);
+    planner->setGoalBias(p.goal_bias);
+    return planner;
+  }
+  if (name == "RRT")
+  {
+    auto planner = std::make_shared<ompl::control::RRT>(si);
+    planner->setGoalBias(p.goal_bias);
+    return planner;
+  }
+  if (name == "PDST")
+  {
+    auto planner = std::make_shared<ompl::control::PDST>(si);
+    planner->setGoalBias(p.goal_bias);
+    return planner;
+  }
+  if (name == "SST")
+  {
+    auto planner = std::make_shared<ompl::control::SST>(si);
+    planner->setGoalBias(p.goal_bias);
+    return planner;
+  }
+  if (name == "EST")
+  {
+    auto planner = std::make_shared<ompl::control::EST>(si);
+    planner->setGoalBias(p.goal_bias);
+    return planner;
+  }
+  std::string known;
+  for (const auto& n : plannerNames())
+    known += (known.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("unknown planner '" + name + "' (known: " + known + ")");
+}
+
+PlanResult MotionPlanner::plan(const PlanRequest& request)
+{
+  PlanResult result;
+  if (!(request.time_limit > 0.0) || !std::isfinite(request.time_limit))
+  {
+    result.message = "time_limit must be a positive number of seconds, got " + std::to_string(request.time_limit);
+    return result;
+  }
+  try
+  {
+    seedOmpl(request.seed);
+    PlanningSetup setup(scene_, reasoner_, optionsOf(request));
+    auto& ss = setup.simpleSetup();
+    const auto& si = setup.spaceInformation();
+    ss.setStartState(setup.initialState());
+    ss.setGoal(std::make_shared<KnowledgeGoal>(si, setup, request.seed));
+    ss.setPlanner(createPlanner(request.planner, si, request.parameters));
+    ss.setup();
+
+    const auto start = std::chrono::steady_clock::now();
+    const ompl::base::PlannerStatus status = ss.solve(request.time_limit);
+    result.planning_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    result.exact = status == ompl::base::PlannerStatus::EXACT_SOLUTION;
+    if (setup.instantiator())
+      result.knowledge = setup.instantiator()->statistics();
+
+    ompl::base::PlannerData data(si);
+    ss.getPlannerData(data);
+    result.tree_states = data.numVertices();
+    const size_t robot = setup.knowledge().robot;
+    std::vector<Pose2D> from, to;
+    for (unsigned int v = 0; v < data.numVertices(); ++v)
+    {
+      std::vector<unsigned int> edges;
+      data.getEdges(v, edges);
+      setup.physics().poses(values(data.getVertex(v).getState()), from);
+      for (const unsigned int w : edges)
+      {
+        setup.physics().poses(values(data.getVertex(w).getState()), to);
+        result.tree.emplace_back(from[robot], to[robot]);
+      }
+    }
+    if (!result.exact)
+    {
+      result.message = status == ompl::base::PlannerStatus::APPROXIMATE_SOLUTION
+                           ? "no exact solution within " + std::to_string(request.time_limit) + " s (approximate only)"
+                           : "no solution within " + std::to_string(request.time_limit) + " s";
+      return result;
+    }
+    const std::string problem = resimulate(request, ss.getSolutionPath(), result);
+    result.success = problem.empty();
+    result.message = result.success ? "solved" : "solution rejected on re-simulation: " + problem;
+  }
+  catch (const std::exception& e)
+  {
+    result.success = false;
+    result.message = e.what();
+  }
+  return result;
+}
+
+std::string MotionPlanner::resimulate(const PlanRequest& request, const ompl::control::PathControl& path,
+                                      PlanResult& result)
+{
+  PlanningSetup fresh(scene_, reasoner_, optionsOf(request));
+  const auto& si = fresh.spaceInformation();
+  KnowledgeGoal goal(si, fresh, request.seed);
+  ompl::base::ScopedState<> state = fresh.initialState();
+  ompl::base::ScopedState<> next(si->getStateSpace());
+  const double step = si->getPropagationStepSize();
+  std::vector<Pose2D> poses;
+  fresh.physics().poses(values(state.get()), poses);
+  result.times = {0.0};
+  result.trajectory = {poses};
+  double t = 0.0;
+  for (size_t i = 0; i < path.getControlCount(); ++i)
+  {
+    const auto steps = static_cast<int>(std::lround(path.getControlDuration(i) / step));
+    for (int s = 0; s < steps; ++s)
+    {
+      fresh.propagator().propagate(state.get(), path.getControl(i), step, next.get());
+      if (!si->isValid(next.get()))
+        return "forbidden contact or out of bounds at t = " + std::to_string(t + step) + " s";
+      state = next;
+      t += step;
+      fresh.physics().poses(values(state.get()), poses);
+      result.times.push_back(t);
+      result.trajectory.push_back(poses);
+    }
+  }
+  if (!goal.isSatisfied(state.get()))
+    return "the re-simulated path ends outside the goal or with the goal region occupied";
+  return "";
+}
+
+}  // namespace ontological_planner::core
