@@ -102,7 +102,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_scene op_core gtest_main)
   target_compile_definitions(test_scene PRIVATE SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
-  foreach(core_test test_physics test_knowledge_rules test_knowledge_instantiator)
+  foreach(core_test test_physics test_knowledge_rules test_knowledge_instantiator test_motion_planner)
     catkin_add_gtest(${core_test} test/${core_test}.cpp)
     target_link_libraries(${core_test} op_core gtest_main)
     target_compile_definitions(${core_test} PRIVATE SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

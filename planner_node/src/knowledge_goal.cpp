@@ -57,6 +57,27 @@ double KnowledgeGoal::goalPenetration(const std::vector<Pose2D>& poses, size_t b
                            knowledge_.task.goal_radius);
 }
 
+double KnowledgeGoal::remainingPush(const std::vector<Pose2D>& poses, size_t region) const
+{
+  const RegionModel& model = knowledge_.regions[region];
+  const Pose2D& body = poses[model.body];
+  const PlanarBox& extent = local_boxes_[model.body];
+  // goal centre in the body frame; push direction n (body frame) is the inverse of the face normal
+  const double c = std::cos(body.yaw), s = std::sin(body.yaw);
+  const double dx = scene_.goal_x - body.x, dy = scene_.goal_y - body.y;
+  const double lx = c * dx + s * dy, ly = -s * dx + c * dy;
+  const double nx = -std::cos(model.local.yaw), ny = -std::sin(model.local.yaw);
+  const double along = lx * nx + ly * ny, across = -lx * ny + ly * nx;
+  const double half_along = std::abs(nx) * extent.hx + std::abs(ny) * extent.hy;
+  const double half_across = std::abs(ny) * extent.hx + std::abs(nx) * extent.hy;
+  const double r = knowledge_.task.goal_radius;
+  const double side = std::abs(across) - half_across;
+  if (side >= r)
+    return 0.0;
+  const double reach = side <= 0.0 ? r : std::sqrt(r * r - side * side);
+  return std::max(0.0, along + half_along + reach);
+}
+
 double KnowledgeGoal::robotDistanceToGoal(const std::vector<Pose2D>& poses) const
 {
   const Pose2D& r = poses[knowledge_.robot];
@@ -95,13 +116,13 @@ double KnowledgeGoal::distanceGoal(const ompl::base::State* state) const
   const auto occupant = kappa ? constrainedGoalOccupant(knowledge_, *kappa) : std::nullopt;
   if (!occupant)
     return robotDistanceToGoal(poses_);
-  const double progress = std::max(0.0, goalPenetration(poses_, *occupant));
   const auto region = pushRegion(*kappa);
   if (!region)
-    return progress + robotDistanceToGoal(poses_);
+    return std::max(0.0, goalPenetration(poses_, *occupant)) + robotDistanceToGoal(poses_);
   const Pose2D& robot = poses_[knowledge_.robot];
   const PlanarBox box = toWorld(poses_[*occupant], knowledge_.regions[*region].local);
-  return progress + (pointInBox(robot.x, robot.y, box) ? 0.0 : std::hypot(robot.x - box.cx, robot.y - box.cy));
+  const double to_region = pointInBox(robot.x, robot.y, box) ? 0.0 : std::hypot(robot.x - box.cx, robot.y - box.cy);
+  return to_region + remainingPush(poses_, *region);
 }
 
 bool KnowledgeGoal::isSatisfied(const ompl::base::State* state, double* distance) const

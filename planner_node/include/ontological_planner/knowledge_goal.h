@@ -17,8 +17,8 @@ namespace ontological_planner::core
  *
  *  - distanceGoal (KPIECE1, PDST, EST, SST): while a constraint-oriented body occupies the goal, the distance
  *    of the robot to one of that body's valid manipulation regions (chosen at random per run) plus how
- *    deep the body still reaches into the goal region (pushing progress); once the goal is free, the
- *    distance of the robot to the goal;
+ *    far the body must still be pushed from there to clear the goal region (pushing progress); once the
+ *    goal is free, the distance of the robot to the goal;
  *  - sampleGoal (RRT): the best state seen so far (the furthest push) with the robot placed in the bias
  *    region, or inside the goal circle once the goal is free.
  *
@@ -41,6 +41,11 @@ public:
   bool goalRegionFree(const std::vector<Pose2D>& poses) const;
   /** \brief How deep body reaches into the goal region at poses (<= 0 when it does not). */
   double goalPenetration(const std::vector<Pose2D>& poses, size_t body) const;
+  /**
+   * \brief Pushing progress: how far the owner of region must still be pushed from that region (along
+   * the inverse of its face normal) until it clears the goal region; 0 once it does.
+   */
+  double remainingPush(const std::vector<Pose2D>& poses, size_t region) const;
   /**
    * \brief The manipulation region the robot should be in, in this state: the bias target of rule 7, or
    * while pushing the valid region of the goal occupier the robot is in; none when the goal is not

@@ -1,0 +1,171 @@
+// gtest (ROS-free): the goal/bias logic on constructed states, and Algorithm 1 on the paper's scene.
+#include "core_fixture.h"
+#include "ontological_planner/motion_planner.h"
+
+#include <gtest/gtest.h>
+
+using namespace test_support;
+
+namespace
+{
+struct GoalFixture : public ::testing::Test
+{
+  GoalFixture() : setup(paperRoom(), reasoner(), PlanningOptions()), goal(setup.spaceInformation(), setup, 3) {}
+
+  ompl::base::ScopedState<> withPoses(double robot_x, double robot_y, double car_x)
+  {
+    auto s = setup.initialState();
+    const auto r = static_cast<unsigned int>(setup.stateSpace().positionIndex(setup.knowledge().robot));
+    const auto c = static_cast<unsigned int>(setup.stateSpace().positionIndex(bodyIndex(paperRoom(), "car")));
+    s[r] = robot_x;
+    s[r + 1] = robot_y;
+    s[c] = car_x;
+    return s;
+  }
+
+  PlanningSetup setup;
+  KnowledgeGoal goal;
+};
+}  // namespace
+
+TEST_F(GoalFixture, BiasTargetsAValidRegionWhileTheCarOccupiesTheGoal)
+{
+  const auto region = goal.pushRegion(withPoses(-2.2, -1.2, 1.2).get());
+  ASSERT_TRUE(region.has_value());
+  EXPECT_EQ(setup.knowledge().regions[*region].body, bodyIndex(paperRoom(), "car"));
+}
+
+TEST_F(GoalFixture, DistanceLeadsToTheRegionNotTheGoal)
+{
+  const auto region = *goal.pushRegion(withPoses(-2.2, -1.2, 1.2).get());
+  const bool rear = setup.knowledge().regions[region].local.cx < 0;
+  const double region_x = rear ? 0.45 : 1.95;
+  // moving towards the region lowers the distance; sitting on the goal (beside the car) does not satisfy it
+  EXPECT_LT(goal.distanceGoal(withPoses(region_x, 1.5, 1.2).get()), goal.distanceGoal(withPoses(-2.2, -1.2, 1.2).get()));
+  EXPECT_FALSE(goal.isSatisfied(withPoses(1.2, 0.1, 1.2).get()));
+}
+
+TEST_F(GoalFixture, InsideTheRegionTheProgressTermDecreasesAsTheCarLeaves)
+{
+  // robot in the rear region, car pushed further and further along +x
+  const double d0 = goal.distanceGoal(withPoses(0.45, 0.6, 1.2).get());
+  const double d1 = goal.distanceGoal(withPoses(0.75, 0.6, 1.5).get());
+  const double d2 = goal.distanceGoal(withPoses(1.05, 0.6, 1.8).get());
+  EXPECT_GT(d0, d1);
+  EXPECT_GT(d1, d2);
+  EXPECT_GT(d2, 0.0);
+}
+
+TEST_F(GoalFixture, StandardGoalOnceFree)
+{
+  EXPECT_FALSE(goal.pushRegion(withPoses(-2.2, -1.2, 0.0).get()).has_value());
+  EXPECT_TRUE(goal.isSatisfied(withPoses(1.2, 0.6, -0.2).get()));
+  EXPECT_NEAR(goal.distanceGoal(withPoses(1.2, 1.5, -0.2).get()), 0.9 - 0.35, 1e-9);
+}
+
+TEST_F(GoalFixture, SamplesPutTheRobotInTheRegionThenInTheGoal)
+{
+  ompl::base::ScopedState<> sample(setup.spaceInformation()->getStateSpace());
+  goal.sampleGoal(sample.get());
+  const auto region = goal.pushRegion(setup.initialState().get());
+  ASSERT_TRUE(region.has_value());
+  std::vector<Pose2D> poses;
+  setup.physics().poses(sample->as<ompl::base::RealVectorStateSpace::StateType>()->values, poses);
+  const auto& model = setup.knowledge().regions[*region];
+  EXPECT_TRUE(pointInBox(poses[setup.knowledge().robot].x, poses[setup.knowledge().robot].y,
+                         toWorld(poses[model.body], model.local)));
+}
+
+class PaperExperiment : public ::testing::TestWithParam<std::string>
+{
+};
+
+TEST_P(PaperExperiment, SolvesNineOfTenSeedsWithKnowledge)
+{
+  MotionPlanner planner(paperRoom(), reasoner());
+  int solved = 0;
+  for (unsigned int seed = 1; seed <= 10; ++seed)
+  {
+    PlanRequest request;
+    request.planner = GetParam();
+    request.seed = seed;
+    request.time_limit = 10.0;
+    const auto result = planner.plan(request);
+    solved += result.success;
+    if (result.success)
+    {
+      const auto& last = result.trajectory.back();
+      const auto& car = last[bodyIndex(paperRoom(), "car")];
+      EXPECT_GT(std::abs(car.x - 1.2), 0.85 - 1e-6) << "seed " << seed << ": the car is still on the goal";
+      EXPECT_GT(result.knowledge.reasoner_queries, 0u);
+    }
+  }
+  EXPECT_GE(solved, 9);
+}
+
+INSTANTIATE_TEST_SUITE_P(Planners, PaperExperiment, ::testing::Values("KPIECE1", "RRT"));
+
+TEST(MotionPlanner, BaselineRunsAndAsksNoReasoner)
+{
+  MotionPlanner planner(paperRoom(), reasoner());
+  PlanRequest request;
+  request.use_knowledge = false;
+  request.time_limit = 10.0;
+  const auto result = planner.plan(request);
+  EXPECT_TRUE(result.success) << result.message;
+  EXPECT_EQ(result.knowledge.reasoner_queries, 0u);
+  EXPECT_GT(result.tree_states, 0u);
+}
+
+TEST(MotionPlanner, SameSeedSamePath)
+{
+  MotionPlanner planner(paperRoom(), reasoner());
+  PlanRequest request;
+  request.planner = "RRT";
+  request.seed = 7;
+  const auto a = planner.plan(request);
+  request.seed = 8;
+  planner.plan(request);
+  request.seed = 7;
+  const auto b = planner.plan(request);
+  ASSERT_TRUE(a.success && b.success);
+  ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
+  for (size_t i = 0; i < a.trajectory.size(); ++i)
+    for (size_t body = 0; body < a.trajectory[i].size(); ++body)
+    {
+      ASSERT_EQ(a.trajectory[i][body].x, b.trajectory[i][body].x);
+      ASSERT_EQ(a.trajectory[i][body].y, b.trajectory[i][body].y);
+    }
+}
+
+TEST(MotionPlanner, BadRequestsGetAMessage)
+{
+  MotionPlanner planner(paperRoom(), reasoner());
+  PlanRequest request;
+  request.planner = "AStar";
+  auto result = planner.plan(request);
+  EXPECT_FALSE(result.success);
+  EXPECT_NE(result.message.find("unknown planner 'AStar'"), std::string::npos) << result.message;
+  request.planner = "KPIECE1";
+  request.time_limit = -1.0;
+  result = planner.plan(request);
+  EXPECT_FALSE(result.success);
+  EXPECT_NE(result.message.find("time_limit"), std::string::npos) << result.message;
+  request.time_limit = 1.0;
+  request.parameters.propagation_step = 0.015;
+  result = planner.plan(request);
+  EXPECT_FALSE(result.success);
+  EXPECT_NE(result.message.find("multiple"), std::string::npos) << result.message;
+}
+
+TEST_F(GoalFixture, RemainingPushIsTheDisplacementStillNeeded)
+{
+  std::vector<Pose2D> poses;
+  setup.physics().poses(withPoses(0.45, 0.6, 1.2)->as<ompl::base::RealVectorStateSpace::StateType>()->values, poses);
+  for (size_t r = 0; r < setup.knowledge().regions.size(); ++r)
+    EXPECT_NEAR(goal.remainingPush(poses, r), 0.5 + 0.35, 1e-9);  // half car length + goal radius
+  poses[bodyIndex(paperRoom(), "car")].x = 1.5;
+  const bool rear_first = setup.knowledge().regions[0].local.cx < 0;
+  EXPECT_NEAR(goal.remainingPush(poses, rear_first ? 0 : 1), 0.55, 1e-9);  // pushed +x by 0.3 already
+  EXPECT_NEAR(goal.remainingPush(poses, rear_first ? 1 : 0), 1.15, 1e-9);  // the other way: 0.3 more
+}
