@@ -9,7 +9,7 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp roslib std_msgs geometry_msgs nav_msgs visualization_msgs message_generation)
+  roscpp roslib std_msgs geometry_msgs nav_msgs visualization_msgs tf2_ros message_generation)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SWIPL REQUIRED swipl)
 find_package(urdfdom REQUIRED)
@@ -24,10 +24,10 @@ add_message_files(DIRECTORY msg FILES
 add_service_files(DIRECTORY srv FILES
   PrologQuery.srv PrologNextSolution.srv PrologFinish.srv
   ObjectClassification.srv ActionType.srv DetermineGoalRegion.srv ValidRegion.srv
-  ManipulationRegions.srv TaskKnowledge.srv UpdateWorld.srv LoadScene.srv)
+  ManipulationRegions.srv TaskKnowledge.srv UpdateWorld.srv LoadScene.srv Plan.srv)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs nav_msgs)
 
-catkin_package(CATKIN_DEPENDS message_runtime roscpp std_msgs geometry_msgs nav_msgs visualization_msgs)
+catkin_package(CATKIN_DEPENDS message_runtime roscpp std_msgs geometry_msgs nav_msgs visualization_msgs tf2_ros)
 
 # ---------------------------------------------------------------- reasoning (ROS-free)
 add_library(op_reasoning
@@ -65,6 +65,9 @@ add_dependencies(op_ros ${PROJECT_NAME}_generate_messages_cpp)
 add_executable(formulate_ontology planner_node/src/formulate_ontology_node.cpp)
 target_link_libraries(formulate_ontology op_ros)
 
+add_executable(planner_node planner_node/src/planner_node.cpp planner_node/src/planner_services.cpp)
+target_link_libraries(planner_node op_ros)
+
 # ---------------------------------------------------------------- reasoner node
 add_executable(reasoner_node
   reasoner/src/reasoner_node.cpp
@@ -84,7 +87,7 @@ target_link_libraries(propagation_benchmark op_core ${catkin_LIBRARIES})
 
 catkin_install_python(PROGRAMS scripts/query scripts/reasoner_soak
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(TARGETS reasoner_node reasoner_benchmark propagation_benchmark formulate_ontology op_reasoning op_core op_ros
+install(TARGETS reasoner_node planner_node reasoner_benchmark propagation_benchmark formulate_ontology op_reasoning op_core op_ros
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})

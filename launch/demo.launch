@@ -1,11 +1,14 @@
 <launch>
-  <!-- Demo: the reasoner on a scene, then ReadTheWorld + FormulateOntology printing what the predicates infer. -->
+  <!-- Demo: reasoner + planner on a scene; `rosrun ontological_planner plan` asks for a plan, rviz shows it. -->
   <arg name="scene" default="paper_room" doc="scene under scenes/"/>
+  <arg name="rviz" default="false" doc="open rviz with config/demo.rviz"/>
+  <arg name="replay" default="true" doc="replay solutions in real time"/>
   <include file="$(find ontological_planner)/launch/reasoner.launch">
     <arg name="scene" value="$(arg scene)"/>
   </include>
-  <node pkg="ontological_planner" type="formulate_ontology" name="formulate_ontology" output="screen" required="true">
-    <param name="scene" value="$(find ontological_planner)/scenes/$(arg scene)/scene.yaml"/>
-    <param name="reasoner" value="/reasoner"/>
-  </node>
+  <include file="$(find ontological_planner)/launch/planner.launch">
+    <arg name="scene" value="$(arg scene)"/>
+    <arg name="replay" value="$(arg replay)"/>
+  </include>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find ontological_planner)/config/demo.rviz"/>
 </launch>

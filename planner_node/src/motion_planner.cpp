@@ -118,6 +118,7 @@ PlanResult MotionPlanner::plan(const PlanRequest& request)
     ss.getPlannerData(data);
     result.tree_states = data.numVertices();
     const size_t robot = setup.knowledge().robot;
+    result.robot = robot;
     std::vector<Pose2D> from, to;
     for (unsigned int v = 0; v < data.numVertices(); ++v)
     {

@@ -38,6 +38,7 @@ struct PlanResult
   std::string message;
   double planning_time{0.0};
   unsigned int tree_states{0};
+  size_t robot{0};                                ///< index of the robot in Scene::bodies
   std::vector<double> times;                      ///< time of each trajectory sample
   std::vector<std::vector<Pose2D>> trajectory;    ///< poses of all bodies (Scene::bodies order) per sample
   std::vector<std::pair<Pose2D, Pose2D>> tree;    ///< robot positions of each tree edge

@@ -1,0 +1,62 @@
+#ifndef ONTOLOGICAL_PLANNER_PLANNER_SERVICES_H
+#define ONTOLOGICAL_PLANNER_PLANNER_SERVICES_H
+
+#include "ontological_planner/motion_planner.h"
+#include "ontological_planner/ros_reasoner_client.h"
+
+#include <ontological_planner/Plan.h>
+#include <ros/ros.h>
+#include <tf2_ros/transform_broadcaster.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <map>
+#include <memory>
+#include <mutex>
+
+namespace ontological_planner
+{
+/**
+ * \brief ROS face of the smart motion planner: the ~plan service, rviz output (paths; ~plan_markers with
+ * bodies, goal region, manipulation regions coloured by validity and the explored tree; ~markers with
+ * the bodies as replayed) and a real-time replay of the solution with a TF frame per body.
+ *
+ * Parameters (private): ~scenes_dir, ~default_scene (paper_room), ~reasoner (/reasoner),
+ * ~reasoner_wait (20 s), ~frame_id (map), ~replay (true), ~goal_bias (0.05), ~propagation_step (0.05 s),
+ * ~min_control_steps (1), ~max_control_steps (20), ~projection_cell (0.25 m).
+ */
+class PlannerServices
+{
+public:
+  /** \brief Connects to the reasoner and advertises ~plan; throws core::ReasonerError if it is not there. */
+  explicit PlannerServices(ros::NodeHandle& private_nh);
+
+private:
+  bool plan(Plan::Request& req, Plan::Response& res);
+  const core::Scene& scene(const std::string& name);
+  void fillResponse(const core::Scene& scene, const core::PlanResult& result, Plan::Response& res) const;
+  void publishMarkers(const core::Scene& scene, const std::vector<core::Pose2D>& poses, const core::PlanResult* result);
+  void replayStep(const ros::TimerEvent&);
+
+  ros::NodeHandle nh_;
+  std::string scenes_dir_, default_scene_, frame_id_;
+  bool replay_enabled_{true};
+  core::PlannerParameters parameters_;
+  std::unique_ptr<RosReasonerClient> reasoner_;
+  std::map<std::string, core::Scene> scenes_;
+  std::mutex planning_;  ///< one plan at a time: the reasoner holds one world state
+
+  ros::ServiceServer plan_service_;
+  ros::Publisher robot_path_pub_, markers_pub_;
+  ros::Publisher plan_markers_pub_;  ///< latched: scene, goal, regions and tree of the last plan
+  std::map<std::string, ros::Publisher> body_path_pubs_;
+  tf2_ros::TransformBroadcaster tf_;
+  ros::Timer replay_timer_;
+  std::mutex replay_mutex_;
+  const core::Scene* replay_scene_{nullptr};
+  core::PlanResult replay_;
+  size_t replay_index_{0};
+};
+
+}  // namespace ontological_planner
+
+#endif

@@ -1,0 +1,283 @@
+#include "ontological_planner/planner_services.h"
+
+#include <geometry_msgs/TransformStamped.h>
+#include <ros/package.h>
+
+#include <cmath>
+
+namespace ontological_planner
+{
+namespace
+{
+geometry_msgs::Quaternion yawQuaternion(double yaw)
+{
+  geometry_msgs::Quaternion q;
+  q.w = std::cos(yaw / 2);
+  q.z = std::sin(yaw / 2);
+  return q;
+}
+
+nav_msgs::Path pathOf(const core::PlanResult& result, size_t body, const std::string& frame)
+{
+  nav_msgs::Path path;
+  path.header.frame_id = frame;
+  path.header.stamp = ros::Time::now();
+  for (size_t i = 0; i < result.trajectory.size(); ++i)
+  {
+    geometry_msgs::PoseStamped pose;
+    pose.header.frame_id = frame;
+    pose.header.stamp = path.header.stamp + ros::Duration(result.times[i]);
+    pose.pose.position.x = result.trajectory[i][body].x;
+    pose.pose.position.y = result.trajectory[i][body].y;
+    pose.pose.orientation = yawQuaternion(result.trajectory[i][body].yaw);
+    path.poses.push_back(pose);
+  }
+  return path;
+}
+
+std_msgs::ColorRGBA color(float r, float g, float b, float a)
+{
+  std_msgs::ColorRGBA c;
+  c.r = r;
+  c.g = g;
+  c.b = b;
+  c.a = a;
+  return c;
+}
+
+bool moved(const core::PlanResult& result, size_t body)
+{
+  const auto& first = result.trajectory.front()[body];
+  const auto& last = result.trajectory.back()[body];
+  return std::hypot(last.x - first.x, last.y - first.y) > 1e-3 || std::abs(last.yaw - first.yaw) > 1e-3;
+}
+}  // namespace
+
+PlannerServices::PlannerServices(ros::NodeHandle& nh) : nh_(nh)
+{
+  nh.param<std::string>("scenes_dir", scenes_dir_, ros::package::getPath("ontological_planner") + "/scenes");
+  nh.param<std::string>("default_scene", default_scene_, "paper_room");
+  nh.param<std::string>("frame_id", frame_id_, "map");
+  nh.param("replay", replay_enabled_, true);
+  std::string reasoner;
+  double wait = 20.0;
+  nh.param<std::string>("reasoner", reasoner, "/reasoner");
+  nh.param("reasoner_wait", wait, wait);
+  nh.param("goal_bias", parameters_.goal_bias, parameters_.goal_bias);
+  nh.param("propagation_step", parameters_.propagation_step, parameters_.propagation_step);
+  int min_steps = static_cast<int>(parameters_.min_control_steps);
+  int max_steps = static_cast<int>(parameters_.max_control_steps);
+  nh.param("min_control_steps", min_steps, min_steps);
+  nh.param("max_control_steps", max_steps, max_steps);
+  if (min_steps < 1 || max_steps < min_steps)
+    throw core::ReasonerError("parameters: 1 <= ~min_control_steps <= ~max_control_steps expected");
+  parameters_.min_control_steps = static_cast<unsigned int>(min_steps);
+  parameters_.max_control_steps = static_cast<unsigned int>(max_steps);
+  nh.param("projection_cell", parameters_.projection_cell, parameters_.projection_cell);
+
+  reasoner_ = std::make_unique<RosReasonerClient>(nh, reasoner, wait);
+  robot_path_pub_ = nh.advertise<nav_msgs::Path>("robot_path", 1, true);
+  markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("markers", 1, true);
+  plan_markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("plan_markers", 1, true);
+  plan_service_ = nh.advertiseService("plan", &PlannerServices::plan, this);
+}
+
+const core::Scene& PlannerServices::scene(const std::string& name)
+{
+  const auto found = scenes_.find(name);
+  if (found != scenes_.end())
+    return found->second;
+  if (name.empty() || name.find('/') != std::string::npos || name.find("..") != std::string::npos)
+    throw core::SceneError("unknown scene '" + name + "': give the name of a folder of " + scenes_dir_);
+  return scenes_.emplace(name, core::loadScene(scenes_dir_ + "/" + name + "/scene.yaml")).first->second;
+}
+
+bool PlannerServices::plan(Plan::Request& req, Plan::Response& res)
+{
+  std::lock_guard<std::mutex> lock(planning_);
+  try
+  {
+    const core::Scene& s = scene(req.scene.empty() ? default_scene_ : req.scene);
+    core::PlanRequest request;
+    request.planner = req.planner;
+    request.time_limit = req.time_limit;
+    request.seed = req.seed;
+    request.use_knowledge = req.use_knowledge;
+    request.parameters = parameters_;
+    core::MotionPlanner planner(s, *reasoner_);
+    const core::PlanResult result = planner.plan(request);
+    fillResponse(s, result, res);
+    ROS_INFO("planner: %s %s %s seed %u: %s in %.3f s, %u states, %zu reasoner queries", s.name.c_str(),
+             req.planner.c_str(), req.use_knowledge ? "knowledge" : "baseline", req.seed, result.message.c_str(),
+             result.planning_time, result.tree_states, result.knowledge.reasoner_queries);
+    std::vector<core::Pose2D> initial;
+    for (const auto& b : s.bodies)
+      initial.push_back({b.x, b.y, b.yaw});
+    publishMarkers(s, initial, &result);
+    if (result.success && replay_enabled_)
+    {
+      std::lock_guard<std::mutex> replay_lock(replay_mutex_);
+      replay_scene_ = &s;
+      replay_ = result;
+      replay_index_ = 0;
+      replay_timer_ = nh_.createTimer(ros::Duration(parameters_.propagation_step), &PlannerServices::replayStep, this);
+    }
+  }
+  catch (const std::exception& e)
+  {
+    res.success = false;
+    res.message = e.what();
+    ROS_WARN("planner: %s", e.what());
+  }
+  return true;
+}
+
+void PlannerServices::fillResponse(const core::Scene& s, const core::PlanResult& result, Plan::Response& res) const
+{
+  res.success = result.success;
+  res.exact = result.exact;
+  res.message = result.message;
+  res.planning_time = result.planning_time;
+  res.tree_states = result.tree_states;
+  res.reasoner_queries = static_cast<uint32_t>(result.knowledge.reasoner_queries);
+  res.cache_hits = static_cast<uint32_t>(result.knowledge.cache_hits);
+  for (const auto& [from, to] : result.tree)
+  {
+    geometry_msgs::Point a, b;
+    a.x = from.x;
+    a.y = from.y;
+    b.x = to.x;
+    b.y = to.y;
+    res.tree_edges.push_back(a);
+    res.tree_edges.push_back(b);
+  }
+  if (result.trajectory.empty())
+    return;
+  const size_t robot = result.robot;
+  res.robot_path = pathOf(result, robot, frame_id_);
+  robot_path_pub_.publish(res.robot_path);
+  for (size_t i = 0; i < s.bodies.size(); ++i)
+    if (i != robot && moved(result, i))
+    {
+      res.body_names.push_back(s.bodies[i].name);
+      res.body_paths.push_back(pathOf(result, i, frame_id_));
+    }
+}
+
+void PlannerServices::publishMarkers(const core::Scene& s, const std::vector<core::Pose2D>& poses,
+                                     const core::PlanResult* result)
+{
+  visualization_msgs::MarkerArray markers;
+  const ros::Time now = ros::Time::now();
+  auto marker = [&](const std::string& ns, int id, int type) {
+    visualization_msgs::Marker m;
+    m.header.frame_id = frame_id_;
+    m.header.stamp = now;
+    m.ns = ns;
+    m.id = id;
+    m.type = type;
+    m.action = visualization_msgs::Marker::ADD;
+    m.pose.orientation.w = 1.0;
+    return m;
+  };
+  for (size_t i = 0; i < s.bodies.size(); ++i)
+  {
+    const auto& b = s.bodies[i];
+    auto m = marker("bodies", static_cast<int>(i),
+                    b.shape.type == core::Shape::Type::Sphere     ? visualization_msgs::Marker::SPHERE
+                    : b.shape.type == core::Shape::Type::Cylinder ? visualization_msgs::Marker::CYLINDER
+                                                                  : visualization_msgs::Marker::CUBE);
+    double hx, hy, hz;
+    b.shape.halfExtents(hx, hy, hz);
+    m.scale.x = 2 * hx;
+    m.scale.y = 2 * hy;
+    m.scale.z = 2 * hz;
+    m.pose.position.x = poses[i].x;
+    m.pose.position.y = poses[i].y;
+    m.pose.orientation = yawQuaternion(poses[i].yaw);
+    m.color = b.anchored ? color(0.5f, 0.5f, 0.5f, 1.0f) : color(0.2f, 0.4f, 0.9f, 1.0f);
+    m.text = b.name;
+    markers.markers.push_back(m);
+  }
+  if (!result)
+  {
+    markers_pub_.publish(markers);
+    return;
+  }
+  {
+    auto goal = marker("goal_region", 0, visualization_msgs::Marker::CYLINDER);
+    const auto task = reasoner_->taskKnowledge();
+    goal.pose.position.x = s.goal_x;
+    goal.pose.position.y = s.goal_y;
+    goal.scale.x = goal.scale.y = 2 * task.goal_radius;
+    goal.scale.z = 0.02;
+    goal.color = color(1.0f, 0.8f, 0.0f, 0.6f);
+    markers.markers.push_back(goal);
+
+    core::WorldFacts facts = s.initialWorldFacts();
+    reasoner_->updateWorld(facts);
+    const auto validity = reasoner_->regionValidity();
+    int id = 0;
+    for (const auto& region : reasoner_->manipulationRegions())
+    {
+      size_t body = 0;
+      while (body < s.bodies.size() && s.bodies[body].name != region.object)
+        ++body;
+      const core::PlanarBox w = core::toWorld(poses[body], region.local);
+      auto m = marker("manipulation_regions", id++, visualization_msgs::Marker::CUBE);
+      m.pose.position.x = w.cx;
+      m.pose.position.y = w.cy;
+      m.pose.orientation = yawQuaternion(w.yaw);
+      m.scale.x = 2 * w.hx;
+      m.scale.y = 2 * w.hy;
+      m.scale.z = 0.01;
+      bool valid = false;
+      for (const auto& v : validity)
+        valid |= v.object == region.object && v.element == region.element && v.valid;
+      m.color = valid ? color(0.1f, 0.8f, 0.1f, 0.5f) : color(0.9f, 0.1f, 0.1f, 0.5f);
+      markers.markers.push_back(m);
+    }
+    auto tree = marker("tree", 0, visualization_msgs::Marker::LINE_LIST);
+    tree.scale.x = 0.01;
+    tree.color = color(0.3f, 0.3f, 0.3f, 0.8f);
+    for (const auto& [from, to] : result->tree)
+    {
+      geometry_msgs::Point a, b;
+      a.x = from.x;
+      a.y = from.y;
+      b.x = to.x;
+      b.y = to.y;
+      tree.points.push_back(a);
+      tree.points.push_back(b);
+    }
+    markers.markers.push_back(tree);
+  }
+  plan_markers_pub_.publish(markers);
+  markers_pub_.publish(markers);
+}
+
+void PlannerServices::replayStep(const ros::TimerEvent&)
+{
+  std::lock_guard<std::mutex> lock(replay_mutex_);
+  if (!replay_scene_ || replay_index_ >= replay_.trajectory.size())
+  {
+    replay_timer_.stop();
+    return;
+  }
+  const auto& poses = replay_.trajectory[replay_index_++];
+  const ros::Time now = ros::Time::now();
+  for (size_t i = 0; i < replay_scene_->bodies.size(); ++i)
+  {
+    geometry_msgs::TransformStamped t;
+    t.header.frame_id = frame_id_;
+    t.header.stamp = now;
+    t.child_frame_id = replay_scene_->bodies[i].name;
+    t.transform.translation.x = poses[i].x;
+    t.transform.translation.y = poses[i].y;
+    t.transform.rotation = yawQuaternion(poses[i].yaw);
+    tf_.sendTransform(t);
+  }
+  publishMarkers(*replay_scene_, poses, nullptr);
+}
+
+}  // namespace ontological_planner
