@@ -1,0 +1,84 @@
+#!/usr/bin/env python3
+"""rostest: the paper's experiment through the planner node's ~plan service, and its error paths."""
+import subprocess
+import time
+import unittest
+
+import rospy
+import rostest
+
+from ontological_planner.srv import Plan
+
+GOAL_X, CAR_HALF_LENGTH, GOAL_RADIUS = 1.2, 0.5, 0.35
+
+
+class PlannerNode(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node("test_planner")
+        rospy.wait_for_service("/planner/plan", timeout=60)
+        cls.plan = rospy.ServiceProxy("/planner/plan", Plan)
+
+    def request(self, planner="KPIECE1", seed=1, knowledge=True, time_limit=10.0, scene=""):
+        return self.plan(scene=scene, planner=planner, time_limit=time_limit, seed=seed, use_knowledge=knowledge)
+
+    def check_solution(self, response):
+        car = response.body_paths[response.body_names.index("car")].poses[-1].pose.position
+        self.assertGreater(abs(car.x - GOAL_X), CAR_HALF_LENGTH + GOAL_RADIUS - 1e-6, "car still on the goal")
+        robot = response.robot_path.poses[-1].pose.position
+        self.assertLessEqual(((robot.x - GOAL_X) ** 2 + (robot.y - 0.6) ** 2) ** 0.5, GOAL_RADIUS + 1e-9)
+
+    def paper_experiment(self, planner):
+        solved = 0
+        for seed in range(1, 11):
+            response = self.request(planner, seed)
+            if response.success:
+                solved += 1
+                self.check_solution(response)
+                self.assertGreater(response.reasoner_queries, 0)
+        self.assertGreaterEqual(solved, 9, "%s solved %d of 10 seeds" % (planner, solved))
+
+    def test_kpiece1_with_knowledge(self):
+        self.paper_experiment("KPIECE1")
+
+    def test_rrt_with_knowledge(self):
+        self.paper_experiment("RRT")
+
+    def test_baseline_reports_statistics(self):
+        response = self.request("KPIECE1", 2, knowledge=False)
+        self.assertGreater(response.planning_time, 0.0)
+        self.assertGreater(response.tree_states, 0)
+        self.assertEqual(response.reasoner_queries, 0)
+        self.assertTrue(response.message)
+
+    def test_same_seed_same_path(self):
+        a = self.request("RRT", 5)
+        self.request("RRT", 6)
+        b = self.request("RRT", 5)
+        self.assertTrue(a.success and b.success)
+        self.assertEqual([(p.pose.position.x, p.pose.position.y) for p in a.robot_path.poses],
+                         [(p.pose.position.x, p.pose.position.y) for p in b.robot_path.poses])
+
+    def test_bad_requests(self):
+        for kwargs, expected in [({"planner": "AStar"}, "unknown planner 'AStar'"),
+                                 ({"time_limit": 0.0}, "time_limit"),
+                                 ({"time_limit": -3.0}, "time_limit"),
+                                 ({"scene": "nowhere"}, "nowhere"),
+                                 ({"scene": "../../etc"}, "unknown scene")]:
+            response = self.request(**kwargs)
+            self.assertFalse(response.success, kwargs)
+            self.assertIn(expected, response.message)
+
+    def test_zz_reasoner_down(self):
+        # runs last (alphabetical order): stop the reasoner, then ask for a plan
+        subprocess.run(["rosnode", "kill", "/reasoner"], check=True, capture_output=True, timeout=30)
+        time.sleep(1.0)
+        start = time.time()
+        response = self.request("KPIECE1", 1)
+        self.assertLess(time.time() - start, 5.0)
+        self.assertFalse(response.success)
+        self.assertIn("reasoner", response.message)
+
+
+if __name__ == "__main__":
+    rostest.rosrun("ontological_planner", "planner_experiment", PlannerNode)
