@@ -85,9 +85,13 @@ add_executable(propagation_benchmark test/benchmark/propagation_benchmark.cpp)
 target_include_directories(propagation_benchmark PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(propagation_benchmark op_core ${catkin_LIBRARIES})
 
+add_executable(plan_once test/benchmark/plan_once.cpp)
+target_include_directories(plan_once PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(plan_once op_core ${catkin_LIBRARIES})
+
 catkin_install_python(PROGRAMS scripts/query scripts/reasoner_soak
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(TARGETS reasoner_node planner_node reasoner_benchmark propagation_benchmark formulate_ontology op_reasoning op_core op_ros
+install(TARGETS reasoner_node planner_node plan_once reasoner_benchmark propagation_benchmark formulate_ontology op_reasoning op_core op_ros
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})

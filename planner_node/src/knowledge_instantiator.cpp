@@ -24,6 +24,8 @@ std::string KnowledgeInstantiator::situation(const std::vector<Pose2D>& poses) c
   key.reserve(knowledge_.regions.size() * poses.size() + poses.size());
   for (const auto& region : knowledge_.regions)
   {
+    if (knowledge_.classes[region.body] != BodyClass::Constrained)
+      continue;  // the rules consult region validity of constraint-oriented bodies only
     const PlanarBox world = toWorld(poses[region.body], region.local);
     for (size_t b = 0; b < poses.size(); ++b)
       key.push_back(b != region.body && b != knowledge_.robot && boxesOverlap(world, boxes[b]) ? '1' : '0');
@@ -69,11 +71,15 @@ std::shared_ptr<InstantiatedKnowledge> KnowledgeInstantiator::askReasoner(const 
   reasoner_.updateWorld(facts);
   auto kappa = std::make_shared<InstantiatedKnowledge>();
   kappa->region_valid.assign(knowledge_.regions.size(), false);
-  for (const auto& answer : reasoner_.regionValidity())
-    for (size_t r = 0; r < knowledge_.regions.size(); ++r)
-      if (knowledge_.regions[r].element == answer.element &&
-          scene_.bodies[knowledge_.regions[r].body].name == answer.object)
-        kappa->region_valid[r] = answer.valid;
+  for (size_t body = 0; body < scene_.bodies.size(); ++body)
+  {
+    if (knowledge_.classes[body] != BodyClass::Constrained)
+      continue;
+    for (const auto& answer : reasoner_.regionValidityOf(scene_.bodies[body].name))
+      for (const size_t r : knowledge_.regionsOf(body))
+        if (knowledge_.regions[r].element == answer.element)
+          kappa->region_valid[r] = answer.valid;
+  }
   for (const auto& name : reasoner_.goalOccupants())
     for (size_t b = 0; b < scene_.bodies.size(); ++b)
       if (scene_.bodies[b].name == name)

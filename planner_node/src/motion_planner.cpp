@@ -131,6 +131,12 @@ PlanResult MotionPlanner::plan(const PlanRequest& request)
         result.tree.emplace_back(from[robot], to[robot]);
       }
     }
+    const auto pdef = ss.getProblemDefinition();
+    if (pdef->hasSolution())
+    {
+      result.solution_difference = pdef->getSolutionDifference();
+      result.solution_length = ss.getSolutionPath().length();
+    }
     if (!result.exact)
     {
       result.message = status == ompl::base::PlannerStatus::APPROXIMATE_SOLUTION

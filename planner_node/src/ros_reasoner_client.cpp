@@ -96,10 +96,12 @@ std::vector<std::string> RosReasonerClient::goalOccupants()
   return occupants;
 }
 
-std::vector<core::RegionValidity> RosReasonerClient::regionValidity()
+std::vector<core::RegionValidity> RosReasonerClient::regionValidityOf(const std::string& object)
 {
+  ValidRegion srv;
+  srv.request.object = object;
   std::vector<core::RegionValidity> result;
-  for (const auto& s : call("valid_region", ValidRegion()).solutions)
+  for (const auto& s : call("valid_region", srv).solutions)
     result.push_back({s.object, s.element, s.valid != 0});
   return result;
 }

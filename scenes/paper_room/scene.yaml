@@ -6,9 +6,9 @@ bounds: {x: [-3.5, 3.5], y: [-2.5, 2.5]}
 physics: {friction: 0.5, gravity: 9.81, step: 0.01, cfm: 1.0e-5, erp: 0.2}
 goal: [1.2, 0.6]
 bodies:
-  - {name: robot,      urdf: robot.urdf,      pose: [-2.2, -1.2, 0.0]}
-  - {name: car,        urdf: car.urdf,        pose: [1.2, 0.6, 0.0]}
-  - {name: wall_north, urdf: wall_long.urdf,  pose: [0.0, 2.1, 0.0]}
-  - {name: wall_south, urdf: wall_long.urdf,  pose: [0.0, -2.1, 0.0]}
-  - {name: wall_east,  urdf: wall_short.urdf, pose: [3.1, 0.0, 0.0]}
-  - {name: wall_west,  urdf: wall_short.urdf, pose: [-3.1, 0.0, 0.0]}
+  - {name: robot,      urdf: ../models/robot.urdf, pose: [-2.2, -1.2, 0.0]}
+  - {name: car,        urdf: ../models/car.urdf, pose: [1.2, 0.6, 0.0]}
+  - {name: wall_north, urdf: ../models/wall_long.urdf, pose: [0.0, 2.1, 0.0]}
+  - {name: wall_south, urdf: ../models/wall_long.urdf, pose: [0.0, -2.1, 0.0]}
+  - {name: wall_east,  urdf: ../models/wall_short.urdf, pose: [3.1, 0.0, 0.0]}
+  - {name: wall_west,  urdf: ../models/wall_short.urdf, pose: [-3.1, 0.0, 0.0]}

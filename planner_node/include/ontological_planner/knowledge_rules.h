@@ -15,7 +15,7 @@ namespace ontological_planner::core
  */
 struct InstantiatedKnowledge
 {
-  std::vector<bool> region_valid;      ///< per AbstractKnowledge::regions (rule 4)
+  std::vector<bool> region_valid;      ///< per AbstractKnowledge::regions (rule 4); constrained bodies' only
   std::vector<size_t> goal_occupants;  ///< bodies overlapping the goal region
 };
 

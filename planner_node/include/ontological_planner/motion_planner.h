@@ -37,6 +37,8 @@ struct PlanResult
   bool exact{false};    ///< the planner reported an exact solution
   std::string message;
   double planning_time{0.0};
+  double solution_difference{0.0};  ///< goal distance of the best path's end (0 for an exact solution)
+  double solution_length{0.0};      ///< length of the best path in the state space's metric
   unsigned int tree_states{0};
   size_t robot{0};                                ///< index of the robot in Scene::bodies
   std::vector<double> times;                      ///< time of each trajectory sample

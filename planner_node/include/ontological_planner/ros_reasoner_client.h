@@ -26,7 +26,8 @@ public:
   std::vector<core::ObjectAction> actionTypes() override;
   std::vector<core::ManipulationRegion> manipulationRegions() override;
   std::vector<std::string> goalOccupants() override;
-  std::vector<core::RegionValidity> regionValidity() override;
+  std::vector<core::RegionValidity> regionValidity() override { return regionValidityOf(""); }
+  std::vector<core::RegionValidity> regionValidityOf(const std::string& object) override;
   core::TaskKnowledge taskKnowledge() override;
 
 private:

@@ -31,6 +31,10 @@ public:
   std::vector<ManipulationRegion> manipulationRegions() override;
   std::vector<std::string> goalOccupants() override;
   std::vector<RegionValidity> regionValidity() override { return regionValidity("", "", ""); }
+  std::vector<RegionValidity> regionValidityOf(const std::string& object) override
+  {
+    return regionValidity(object, "", "");
+  }
   TaskKnowledge taskKnowledge() override;
 
   /** \brief object_classification/3 with each argument bound when non-empty. */

@@ -99,6 +99,8 @@ public:
   virtual std::vector<std::string> goalOccupants() = 0;
   /** \brief All answers of valid_region(O, E, V). */
   virtual std::vector<RegionValidity> regionValidity() = 0;
+  /** \brief The answers of valid_region(object, E, V). */
+  virtual std::vector<RegionValidity> regionValidityOf(const std::string& object) = 0;
   /** \brief The task's robot, goal radius and robot limits. */
   virtual TaskKnowledge taskKnowledge() = 0;
 };

@@ -7,9 +7,9 @@ bounds: {x: [-3.5, 3.5], y: [-2.5, 2.5]}
 physics: {friction: 0.5, gravity: 9.81, step: 0.01, cfm: 1.0e-5, erp: 0.2}
 goal: [1.2, 0.6]
 bodies:
-  - {name: robot,      urdf: ../../../scenes/paper_room/robot.urdf,      pose: [-2.2, -1.2, 0.0]}
+  - {name: robot,      urdf: ../../../scenes/models/robot.urdf,      pose: [-2.2, -1.2, 0.0]}
   - {name: car,        urdf: car_mesh.urdf,        pose: [1.2, 0.6, 0.0]}
-  - {name: wall_north, urdf: ../../../scenes/paper_room/wall_long.urdf,  pose: [0.0, 2.1, 0.0]}
-  - {name: wall_south, urdf: ../../../scenes/paper_room/wall_long.urdf,  pose: [0.0, -2.1, 0.0]}
-  - {name: wall_east,  urdf: ../../../scenes/paper_room/wall_short.urdf, pose: [3.1, 0.0, 0.0]}
-  - {name: wall_west,  urdf: ../../../scenes/paper_room/wall_short.urdf, pose: [-3.1, 0.0, 0.0]}
+  - {name: wall_north, urdf: ../../../scenes/models/wall_long.urdf,  pose: [0.0, 2.1, 0.0]}
+  - {name: wall_south, urdf: ../../../scenes/models/wall_long.urdf,  pose: [0.0, -2.1, 0.0]}
+  - {name: wall_east,  urdf: ../../../scenes/models/wall_short.urdf, pose: [3.1, 0.0, 0.0]}
+  - {name: wall_west,  urdf: ../../../scenes/models/wall_short.urdf, pose: [-3.1, 0.0, 0.0]}

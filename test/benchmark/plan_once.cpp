@@ -1,0 +1,69 @@
+// One planning run, in process (ROS-free): the unit of work of scripts/benchmark_suite.
+//   plan_once SCENE_YAML PLANNER knowledge|baseline SEED TIME_LIMIT
+// Prints one JSON object with the run's figures; exit 0 whether solved or not, 2 on bad arguments.
+#include "ontological_planner/motion_planner.h"
+#include "ontological_planner/prolog_reasoner.h"
+
+#include <ros/package.h>
+
+#include <cstdio>
+#include <string>
+
+using namespace ontological_planner::core;
+
+namespace
+{
+std::string jsonString(const std::string& text)
+{
+  std::string out = "\"";
+  for (const char c : text)
+  {
+    if (c == '"' || c == '\\')
+      out += '\\';
+    out += c == '\n' ? ' ' : c;
+  }
+  return out + "\"";
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  if (argc != 6)
+  {
+    std::fprintf(stderr, "usage: plan_once SCENE_YAML PLANNER knowledge|baseline SEED TIME_LIMIT\n");
+    return 2;
+  }
+  const std::string mode = argv[3];
+  if (mode != "knowledge" && mode != "baseline")
+  {
+    std::fprintf(stderr, "plan_once: mode must be knowledge or baseline, not '%s'\n", argv[3]);
+    return 2;
+  }
+  try
+  {
+    const std::string package = ros::package::getPath("ontological_planner");
+    PrologReasoner reasoner(package + "/reasoner", {package + "/owl/manipulation.owl"});
+    const Scene scene = loadScene(argv[1]);
+    PlanRequest request;
+    request.planner = argv[2];
+    request.use_knowledge = mode == "knowledge";
+    request.seed = static_cast<unsigned int>(std::stoul(argv[4]));
+    request.time_limit = std::stod(argv[5]);
+    MotionPlanner planner(scene, reasoner);
+    const PlanResult r = planner.plan(request);
+    std::printf(
+        "{\"scene\": %s, \"planner\": %s, \"mode\": %s, \"seed\": %u, \"time\": %.6f, \"solved\": %s, "
+        "\"exact\": %s, \"approximate\": %s, \"solution_difference\": %.6f, \"solution_length\": %.6f, "
+        "\"graph_states\": %u, \"reasoner_queries\": %zu, \"cache_hits\": %zu, \"message\": %s}\n",
+        jsonString(scene.name).c_str(), jsonString(request.planner).c_str(), jsonString(mode).c_str(), request.seed,
+        r.planning_time, r.success ? "true" : "false", r.exact ? "true" : "false",
+        !r.exact && r.solution_length > 0 ? "true" : "false", r.solution_difference, r.solution_length, r.tree_states,
+        r.knowledge.reasoner_queries, r.knowledge.cache_hits, jsonString(r.message).c_str());
+  }
+  catch (const std::exception& e)
+  {
+    std::fprintf(stderr, "plan_once: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
