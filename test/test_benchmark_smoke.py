@@ -1,0 +1,64 @@
+#!/usr/bin/env python3
+"""CI smoke run of the benchmark suite: one scene, one planner, two seeds, short limit. Checks that the OMPL
+benchmark log is written and that ompl_benchmark_statistics turns it into its database with every run and
+the knowledge fields. Writes a JUnit report to the path given as first argument."""
+import os
+import sqlite3
+import subprocess
+import sys
+import tempfile
+import unittest
+import xml.etree.ElementTree as ET
+
+ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+
+
+class BenchmarkSmoke(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.out = tempfile.mkdtemp(prefix="benchmark_smoke_")
+        cls.run = subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "benchmark_suite"),
+                                  "--scenes", "paper_room", "--planners", "KPIECE1", "--seeds", "2",
+                                  "--time-limit", "2", "--out", cls.out], capture_output=True, text=True, timeout=600)
+
+    def test_suite_exits_cleanly(self):
+        self.assertEqual(self.run.returncode, 0, self.run.stderr)
+
+    def test_ompl_log_is_parsed_into_the_database(self):
+        self.assertTrue(os.path.exists(os.path.join(self.out, "paper_room.log")))
+        database = sqlite3.connect(os.path.join(self.out, "benchmark.db"))
+        planners = sorted(n for (n,) in database.execute("SELECT name FROM plannerConfigs"))
+        self.assertEqual(planners, ["control_KPIECE1_baseline", "control_KPIECE1_knowledge"])
+        rows = database.execute("SELECT p.name, r.time, r.solved, r.reasoner_queries FROM runs r "
+                                "JOIN plannerConfigs p ON r.plannerid = p.id").fetchall()
+        self.assertEqual(len(rows), 4)
+        for name, time, solved, queries in rows:
+            self.assertGreater(time, 0.0)
+            self.assertEqual(queries > 0, name.endswith("knowledge"), name)
+
+    def test_summary_lists_the_scene(self):
+        with open(os.path.join(self.out, "summary.md")) as f:
+            self.assertIn("| paper_room | KPIECE1 | 2 |", f.read())
+
+    def test_resumes_without_rerunning(self):
+        again = subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "benchmark_suite"), "--scenes",
+                                "paper_room", "--planners", "KPIECE1", "--seeds", "2", "--time-limit", "2",
+                                "--out", self.out], capture_output=True, text=True, timeout=600)
+        self.assertIn("0 runs to do, 4 already done", again.stderr)
+
+
+if __name__ == "__main__":
+    tests = unittest.defaultTestLoader.loadTestsFromTestCase(BenchmarkSmoke)
+    ids = [t.id() for t in tests]
+    result = unittest.TextTestRunner(verbosity=2).run(tests)
+    if len(sys.argv) > 1:
+        bad = {t.id(): text for t, text in result.failures + result.errors}
+        suite = ET.Element("testsuite", name="benchmark_smoke", tests=str(len(ids)),
+                           failures=str(len(result.failures)), errors=str(len(result.errors)))
+        for test_id in ids:
+            case = ET.SubElement(suite, "testcase", classname="benchmark_smoke", name=test_id.split(".")[-1])
+            if test_id in bad:
+                ET.SubElement(case, "failure", message="failed").text = bad[test_id]
+        os.makedirs(os.path.dirname(sys.argv[1]), exist_ok=True)
+        ET.ElementTree(suite).write(sys.argv[1], encoding="utf-8", xml_declaration=True)
+    sys.exit(0 if result.wasSuccessful() else 1)
