@@ -3,6 +3,7 @@
 benchmark log is written and that ompl_benchmark_statistics turns it into its database with every run and
 the knowledge fields. Writes a JUnit report to the path given as first argument."""
 import os
+import shutil
 import sqlite3
 import subprocess
 import sys
@@ -17,12 +18,16 @@ class BenchmarkSmoke(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.out = tempfile.mkdtemp(prefix="benchmark_smoke_")
-        cls.run = subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "benchmark_suite"),
+        cls.suite = subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "benchmark_suite"),
                                   "--scenes", "paper_room", "--planners", "KPIECE1", "--seeds", "2",
                                   "--time-limit", "2", "--out", cls.out], capture_output=True, text=True, timeout=600)
 
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.out, ignore_errors=True)
+
     def test_suite_exits_cleanly(self):
-        self.assertEqual(self.run.returncode, 0, self.run.stderr)
+        self.assertEqual(self.suite.returncode, 0, self.suite.stderr)
 
     def test_ompl_log_is_parsed_into_the_database(self):
         self.assertTrue(os.path.exists(os.path.join(self.out, "paper_room.log")))

@@ -4,18 +4,6 @@
 
 namespace ontological_planner::core
 {
-namespace
-{
-const double* values(const ompl::base::State* s)
-{
-  return s->as<ompl::base::RealVectorStateSpace::StateType>()->values;
-}
-double* values(ompl::base::State* s)
-{
-  return s->as<ompl::base::RealVectorStateSpace::StateType>()->values;
-}
-}  // namespace
-
 KnowledgeGoal::KnowledgeGoal(const ompl::base::SpaceInformationPtr& si, PlanningSetup& setup, unsigned int seed)
   : ompl::base::GoalSampleableRegion(si)
   , setup_(setup)
@@ -28,11 +16,7 @@ KnowledgeGoal::KnowledgeGoal(const ompl::base::SpaceInformationPtr& si, Planning
 {
   setThreshold(0.0);
   for (const auto& body : scene_.bodies)
-  {
-    double hx, hy, hz;
-    body.shape.halfExtents(hx, hy, hz);
-    local_boxes_.push_back({0, 0, 0, hx, hy});
-  }
+    local_boxes_.push_back(body.footprint());
   rng_.setLocalSeed(seed);
   si->copyState(best_, setup.initialState().get());
 }
@@ -105,14 +89,14 @@ std::optional<size_t> KnowledgeGoal::pushRegion(const ompl::base::State* state) 
   const auto kappa = setup_.propagator().knowledgeOf(state);
   if (!kappa)
     return std::nullopt;
-  setup_.physics().poses(values(state), poses_);
+  setup_.physics().poses(stateValues(state), poses_);
   return pushRegion(*kappa);
 }
 
 double KnowledgeGoal::distanceGoal(const ompl::base::State* state) const
 {
   const auto kappa = setup_.propagator().knowledgeOf(state);
-  setup_.physics().poses(values(state), poses_);
+  setup_.physics().poses(stateValues(state), poses_);
   const auto occupant = kappa ? constrainedGoalOccupant(knowledge_, *kappa) : std::nullopt;
   if (!occupant)
     return robotDistanceToGoal(poses_);
@@ -138,7 +122,7 @@ bool KnowledgeGoal::isSatisfied(const ompl::base::State* state, double* distance
       si_->copyState(best_, state);
     }
   }
-  setup_.physics().poses(values(state), poses_);
+  setup_.physics().poses(stateValues(state), poses_);
   return robotDistanceToGoal(poses_) <= 0.0 && goalRegionFree(poses_);
 }
 
@@ -155,8 +139,8 @@ void KnowledgeGoal::sampleGoal(ompl::base::State* state) const
     else
       si_->copyState(state, setup_.initialState().get());
   }
-  setup_.physics().poses(values(state), poses_);
-  double* v = values(state);
+  setup_.physics().poses(stateValues(state), poses_);
+  double* v = stateValues(state);
   if (target)
   {
     const RegionModel& region = knowledge_.regions[*target];

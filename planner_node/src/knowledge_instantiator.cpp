@@ -7,11 +7,7 @@ KnowledgeInstantiator::KnowledgeInstantiator(Reasoner& reasoner, const Scene& sc
   : reasoner_(reasoner), scene_(scene), knowledge_(knowledge), mode_(mode)
 {
   for (const auto& body : scene.bodies)
-  {
-    double hx, hy, hz;
-    body.shape.halfExtents(hx, hy, hz);
-    body_boxes_local_.push_back({0.0, 0.0, 0.0, hx, hy});
-  }
+    body_boxes_local_.push_back(body.footprint());
 }
 
 std::string KnowledgeInstantiator::situation(const std::vector<Pose2D>& poses) const

@@ -33,16 +33,16 @@ std::shared_ptr<const InstantiatedKnowledge> KnowledgePropagator::knowledgeOf(co
 {
   if (!instantiator_)
     return nullptr;
-  physics_.poses(state->as<ompl::base::RealVectorStateSpace::StateType>()->values, poses_);
+  physics_.poses(stateValues(state), poses_);
   return instantiator_->instantiate(poses_);
 }
 
 void KnowledgePropagator::propagate(const ompl::base::State* state, const ompl::control::Control* control,
                                     double duration, ompl::base::State* result) const
 {
-  const double* from = state->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+  const double* from = stateValues(state);
   const double* u = control->as<ompl::control::RealVectorControlSpace::ControlType>()->values;
-  double* to = result->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+  double* to = stateValues(result);
   physics_.writeState(from);
   const auto steps = static_cast<int>(std::lround(duration / physics_.timeStep()));
   bool valid = true;
@@ -64,7 +64,7 @@ void KnowledgePropagator::propagate(const ompl::base::State* state, const ompl::
 
 bool ContactValidityChecker::isValid(const ompl::base::State* state) const
 {
-  return state->as<ompl::base::RealVectorStateSpace::StateType>()->values[flag_] == 0.0 && si_->satisfiesBounds(state);
+  return stateValues(state)[flag_] == 0.0 && si_->satisfiesBounds(state);
 }
 
 }  // namespace ontological_planner::core

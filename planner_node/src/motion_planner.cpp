@@ -1,6 +1,7 @@
 #include "ontological_planner/motion_planner.h"
 
 #include <ompl/base/PlannerData.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/control/PathControl.h>
 #include <ompl/control/planners/est/EST.h>
 #include <ompl/control/planners/kpiece/KPIECE1.h>
@@ -26,11 +27,6 @@ PlanningOptions optionsOf(const PlanRequest& request)
   options.max_control_steps = request.parameters.max_control_steps;
   options.projection_cell = request.parameters.projection_cell;
   return options;
-}
-
-const double* values(const ompl::base::State* s)
-{
-  return s->as<ompl::base::RealVectorStateSpace::StateType>()->values;
 }
 
 /** Seeds every OMPL RNG created from now on (the planner's, the samplers'); OMPL warns after the first time. */
@@ -105,6 +101,10 @@ PlanResult MotionPlanner::plan(const PlanRequest& request)
     ss.setStartState(setup.initialState());
     ss.setGoal(std::make_shared<KnowledgeGoal>(si, setup, request.seed));
     ss.setPlanner(createPlanner(request.planner, si, request.parameters));
+    // Algorithm 1 returns the first path to the goal: an infinite cost threshold stops SST there too
+    auto objective = std::make_shared<ompl::base::PathLengthOptimizationObjective>(si);
+    objective->setCostThreshold(ompl::base::Cost(std::numeric_limits<double>::infinity()));
+    ss.setOptimizationObjective(objective);
     ss.setup();
 
     const auto start = std::chrono::steady_clock::now();
@@ -124,10 +124,10 @@ PlanResult MotionPlanner::plan(const PlanRequest& request)
     {
       std::vector<unsigned int> edges;
       data.getEdges(v, edges);
-      setup.physics().poses(values(data.getVertex(v).getState()), from);
+      setup.physics().poses(stateValues(data.getVertex(v).getState()), from);
       for (const unsigned int w : edges)
       {
-        setup.physics().poses(values(data.getVertex(w).getState()), to);
+        setup.physics().poses(stateValues(data.getVertex(w).getState()), to);
         result.tree.emplace_back(from[robot], to[robot]);
       }
     }
@@ -166,7 +166,7 @@ std::string MotionPlanner::resimulate(const PlanRequest& request, const ompl::co
   ompl::base::ScopedState<> next(si->getStateSpace());
   const double step = si->getPropagationStepSize();
   std::vector<Pose2D> poses;
-  fresh.physics().poses(values(state.get()), poses);
+  fresh.physics().poses(stateValues(state.get()), poses);
   result.times = {0.0};
   result.trajectory = {poses};
   double t = 0.0;
@@ -180,7 +180,7 @@ std::string MotionPlanner::resimulate(const PlanRequest& request, const ompl::co
         return "forbidden contact or out of bounds at t = " + std::to_string(t + step) + " s";
       state = next;
       t += step;
-      fresh.physics().poses(values(state.get()), poses);
+      fresh.physics().poses(stateValues(state.get()), poses);
       result.times.push_back(t);
       result.trajectory.push_back(poses);
     }

@@ -130,6 +130,13 @@ void Shape::halfExtents(double& hx, double& hy, double& hz) const
   }
 }
 
+PlanarBox BodyModel::footprint() const
+{
+  double hx, hy, hz;
+  shape.halfExtents(hx, hy, hz);
+  return {0.0, 0.0, 0.0, hx, hy};
+}
+
 const BodyModel& Scene::body(const std::string& body_name) const
 {
   for (const auto& b : bodies)

@@ -42,6 +42,9 @@ struct BodyModel
   double mass{0.0};
   bool anchored{false};  ///< the URDF fixes its link to the "world" link
   double x{0.0}, y{0.0}, yaw{0.0};
+
+  /** \brief The planar bounding box of the body in its own frame. */
+  PlanarBox footprint() const;
 };
 
 /** \brief Physics settings of a scene. */

@@ -7,6 +7,18 @@
 
 namespace ontological_planner::core
 {
+/** \brief The doubles of a WorldStateSpace state. */
+inline const double* stateValues(const ompl::base::State* state)
+{
+  return state->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+}
+
+/** \brief The doubles of a WorldStateSpace state. */
+inline double* stateValues(ompl::base::State* state)
+{
+  return state->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+}
+
 /**
  * \brief OMPL state space of world states q_t = {s_0..s_n, t}: the PhysicsWorld state vector followed by
  * one flag set when the propagation that produced the state made a forbidden contact.
