@@ -2,8 +2,6 @@
 
 #include <ros/package.h>
 
-#include <malloc.h>
-
 #include <string>
 
 namespace ontological_planner
@@ -141,8 +139,6 @@ bool ReasonerServices::finish(PrologFinish::Request& req, PrologFinish::Response
   try
   {
     PrologEngine::instance().solutions("query_server", "qs_finish", {PrologArg::string(req.id)});
-    if (req.id == "*")
-      releaseFreedMemory();
   }
   catch (const ReasonerError& e)
   {
@@ -249,13 +245,6 @@ bool ReasonerServices::loadScene(LoadScene::Request& req, LoadScene::Response& r
   });
 }
 
-void ReasonerServices::releaseFreedMemory()
-{
-  // finished engines free their stacks, but glibc keeps the pages: give them back to the system
-  PrologEngine::instance().solutions("system", "garbage_collect", {});
-  malloc_trim(0);
-}
-
 void ReasonerServices::reapIdleQueries(const ros::TimerEvent&)
 {
   try
@@ -263,10 +252,7 @@ void ReasonerServices::reapIdleQueries(const ros::TimerEvent&)
     const auto rows = PrologEngine::instance().solutions("query_server", "qs_reap", {PrologArg::var()});
     if (!rows.empty())
       if (const auto* n = std::get_if<double>(&rows[0][0]); n && *n > 0)
-      {
         ROS_INFO("reasoner: finished %.0f idle queries", *n);
-        releaseFreedMemory();
-      }
   }
   catch (const ReasonerError& e)
   {

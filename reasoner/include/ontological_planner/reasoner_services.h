@@ -47,8 +47,6 @@ private:
   bool updateWorld(UpdateWorld::Request& req, UpdateWorld::Response& res);
   bool loadScene(LoadScene::Request& req, LoadScene::Response& res);
   void reapIdleQueries(const ros::TimerEvent&);
-  /** Returns the memory of finished queries to the system (after finish("*") and reaping). */
-  void releaseFreedMemory();
 
   std::unique_ptr<core::PrologReasoner> reasoner_;
   std::vector<ros::ServiceServer> services_;
