@@ -37,6 +37,14 @@ void seedOmpl(unsigned int seed)
   ompl::RNG::setSeed(seed == 0 ? 1 : seed);
   ompl::msg::setLogLevel(level);
 }
+
+template <typename Planner>
+ompl::base::PlannerPtr withGoalBias(const ompl::control::SpaceInformationPtr& si, double goal_bias)
+{
+  auto planner = std::make_shared<Planner>(si);
+  planner->setGoalBias(goal_bias);
+  return planner;
+}
 }  // namespace
 
 const std::vector<std::string>& plannerNames()
@@ -49,35 +57,15 @@ ompl::base::PlannerPtr createPlanner(const std::string& name, const ompl::contro
                                      const PlannerParameters& p)
 {
   if (name == "KPIECE1")
-  {
-    auto planner = std::make_shared<ompl::control::KPIECE1>(si);
-    planner->setGoalBias(p.goal_bias);
-    return planner;
-  }
+    return withGoalBias<ompl::control::KPIECE1>(si, p.goal_bias);
   if (name == "RRT")
-  {
-    auto planner = std::make_shared<ompl::control::RRT>(si);
-    planner->setGoalBias(p.goal_bias);
-    return planner;
-  }
+    return withGoalBias<ompl::control::RRT>(si, p.goal_bias);
   if (name == "PDST")
-  {
-    auto planner = std::make_shared<ompl::control::PDST>(si);
-    planner->setGoalBias(p.goal_bias);
-    return planner;
-  }
+    return withGoalBias<ompl::control::PDST>(si, p.goal_bias);
   if (name == "SST")
-  {
-    auto planner = std::make_shared<ompl::control::SST>(si);
-    planner->setGoalBias(p.goal_bias);
-    return planner;
-  }
+    return withGoalBias<ompl::control::SST>(si, p.goal_bias);
   if (name == "EST")
-  {
-    auto planner = std::make_shared<ompl::control::EST>(si);
-    planner->setGoalBias(p.goal_bias);
-    return planner;
-  }
+    return withGoalBias<ompl::control::EST>(si, p.goal_bias);
   std::string known;
   for (const auto& n : plannerNames())
     known += (known.empty() ? "" : ", ") + n;

@@ -35,6 +35,14 @@ nav_msgs::Path pathOf(const core::PlanResult& result, size_t body, const std::st
   return path;
 }
 
+geometry_msgs::Point point(const core::Pose2D& pose)
+{
+  geometry_msgs::Point p;
+  p.x = pose.x;
+  p.y = pose.y;
+  return p;
+}
+
 std_msgs::ColorRGBA color(float r, float g, float b, float a)
 {
   std_msgs::ColorRGBA c;
@@ -143,13 +151,8 @@ void PlannerServices::fillResponse(const core::Scene& s, const core::PlanResult&
   res.cache_hits = static_cast<uint32_t>(result.knowledge.cache_hits);
   for (const auto& [from, to] : result.tree)
   {
-    geometry_msgs::Point a, b;
-    a.x = from.x;
-    a.y = from.y;
-    b.x = to.x;
-    b.y = to.y;
-    res.tree_edges.push_back(a);
-    res.tree_edges.push_back(b);
+    res.tree_edges.push_back(point(from));
+    res.tree_edges.push_back(point(to));
   }
   if (result.trajectory.empty())
     return;
@@ -242,13 +245,8 @@ void PlannerServices::publishMarkers(const core::Scene& s, const std::vector<cor
     tree.color = color(0.3f, 0.3f, 0.3f, 0.8f);
     for (const auto& [from, to] : result->tree)
     {
-      geometry_msgs::Point a, b;
-      a.x = from.x;
-      a.y = from.y;
-      b.x = to.x;
-      b.y = to.y;
-      tree.points.push_back(a);
-      tree.points.push_back(b);
+      tree.points.push_back(point(from));
+      tree.points.push_back(point(to));
     }
     markers.markers.push_back(tree);
   }
