@@ -132,7 +132,7 @@ PlanResult MotionPlanner::plan(const PlanRequest& request)
                            : "no solution within " + std::to_string(request.time_limit) + " s";
       return result;
     }
-    const std::string problem = resimulate(request, ss.getSolutionPath(), result);
+    const std::string problem = resimulate(request, setup.knowledge(), ss.getSolutionPath(), result);
     result.success = problem.empty();
     result.message = result.success ? "solved" : "solution rejected on re-simulation: " + problem;
   }
@@ -144,10 +144,10 @@ PlanResult MotionPlanner::plan(const PlanRequest& request)
   return result;
 }
 
-std::string MotionPlanner::resimulate(const PlanRequest& request, const ompl::control::PathControl& path,
-                                      PlanResult& result)
+std::string MotionPlanner::resimulate(const PlanRequest& request, const AbstractKnowledge& knowledge,
+                                      const ompl::control::PathControl& path, PlanResult& result)
 {
-  PlanningSetup fresh(scene_, reasoner_, optionsOf(request));
+  PlanningSetup fresh(scene_, reasoner_, optionsOf(request), knowledge);
   const auto& si = fresh.spaceInformation();
   KnowledgeGoal goal(si, fresh, request.seed);
   ompl::base::ScopedState<> state = fresh.initialState();

@@ -7,7 +7,13 @@
 namespace ontological_planner::core
 {
 PlanningSetup::PlanningSetup(const Scene& scene, Reasoner& reasoner, const PlanningOptions& options)
-  : scene_(scene), knowledge_(formulateOntology(reasoner, scene))
+  : PlanningSetup(scene, reasoner, options, formulateOntology(reasoner, scene))
+{
+}
+
+PlanningSetup::PlanningSetup(const Scene& scene, Reasoner& reasoner, const PlanningOptions& options,
+                             const AbstractKnowledge& knowledge)
+  : scene_(scene), knowledge_(knowledge)
 {
   physics_ = std::make_unique<PhysicsWorld>(scene, knowledge_);
   if (options.use_knowledge)

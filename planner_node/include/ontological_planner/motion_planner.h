@@ -68,8 +68,9 @@ public:
   PlanResult plan(const PlanRequest& request);
 
 private:
-  /** Re-simulates controls from the start in a fresh world; fills the trajectory; "" or what went wrong. */
-  std::string resimulate(const PlanRequest& request, const ompl::control::PathControl& path, PlanResult& result);
+  /** Re-simulates controls from the start in a fresh world (same K); fills the trajectory; "" or what went wrong. */
+  std::string resimulate(const PlanRequest& request, const AbstractKnowledge& knowledge,
+                         const ompl::control::PathControl& path, PlanResult& result);
 
   const Scene& scene_;
   Reasoner& reasoner_;

@@ -31,6 +31,10 @@ public:
   /** \brief \throws ReasonerError or SceneError when the scene and its knowledge cannot be set up. */
   PlanningSetup(const Scene& scene, Reasoner& reasoner, const PlanningOptions& options);
 
+  /** \brief The same, with K already formulated for this scene (a fresh world for the same knowledge). */
+  PlanningSetup(const Scene& scene, Reasoner& reasoner, const PlanningOptions& options,
+                const AbstractKnowledge& knowledge);
+
   ompl::control::SimpleSetup& simpleSetup() { return *setup_; }
   const ompl::control::SpaceInformationPtr& spaceInformation() const { return setup_->getSpaceInformation(); }
   PhysicsWorld& physics() { return *physics_; }
