@@ -4,6 +4,7 @@
             box_circle_overlap/4,        % +Box, +Cx, +Cy, +Radius
             point_in_box/3               % +X, +Y, +Box
           ]).
+:- set_prolog_flag(optimise, true).
 
 /** <module> Planar geometry for geometric reasoning
 

@@ -7,6 +7,7 @@
             manipulation_region/4,      % ?Obj, ?ObjElement, -LocalBox, -WorldBox
             task_knowledge/4            % -Robot, -GoalRadius, -MaxPushForce, -MaxSpeed
           ]).
+:- set_prolog_flag(optimise, true).
 :- use_module(ontology).
 :- use_module(world_state).
 :- use_module(geometry).

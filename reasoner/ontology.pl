@@ -24,6 +24,16 @@ manip_iri(Local, IRI) :-
     atom_concat('https://w3id.org/ontological_planner/manipulation#', Local, IRI).
 
 :- dynamic scene_graph/2.      % scene_graph(Graph, Namespace)
+:- dynamic class_members/2.    % class_members(Class, Names): memo of individual_of/2
+:- dynamic value_memo/3.       % value_memo(Name, Property, some(Value) or none): memo of value/3
+:- dynamic related_memo/3.     % related_memo(Name, Property, Others): memo of related/3
+
+%   K changes only when an OWL file is loaded, so what is read from it is
+%   remembered until the next load_ontology/1 or load_scene/1.
+forget_memos :-
+    retractall(class_members(_, _)),
+    retractall(value_memo(_, _, _)),
+    retractall(related_memo(_, _, _)).
 
 %!  load_ontology(+File) is det.
 %
@@ -42,6 +52,7 @@ load_ontology(File) :-
     absolute_file_name(File, Abs),
     catch(load_structure(Abs, _, [dialect(xmlns), max_errors(0)]),
           XmlError, owl_syntax_error(Abs, XmlError)),
+    forget_memos,
     catch(rdf_load(Abs, [graph(Abs), format(xml), silent(true)]),
           E, owl_syntax_error(Abs, E)),
     (   rdf_graph(Abs)
@@ -71,11 +82,13 @@ load_scene(File) :-
     (   rdf(Ontology, rdf:type, owl:'Ontology', Graph)
     ->  true
     ;   rdf_unload_graph(Graph),
+        forget_memos,
         domain_error(scene_ontology, File)
     ),
     atom_concat(Ontology, '#', Namespace),
     forall(( scene_graph(Old, _), Old \== Graph ), rdf_unload_graph(Old)),
     retractall(scene_graph(_, _)),
+    forget_memos,
     assertz(scene_graph(Graph, Namespace)).
 
 %!  scene_loaded(-SceneName) is semidet.
@@ -93,7 +106,7 @@ scene_loaded(Name) :-
 
 individual(Name, IRI) :-
     scene_graph(Graph, Namespace),
-    (   atom(Name)
+    (   ( atom(Name) ; atom(IRI) )
     ->  atom_concat(Namespace, Name, IRI),
         once(rdf(IRI, rdf:type, _, Graph))
     ;   rdf_resource_of_graph(IRI, Graph),
@@ -111,9 +124,23 @@ rdf_resource_of_graph(IRI, Graph) :-
 %   local name Class, directly or through rdfs:subClassOf.
 
 individual_of(Name, Class) :-
-    manip_iri(Class, ClassIRI),
-    individual(Name, IRI),
-    rdfs_individual_of(IRI, ClassIRI).
+    must_be(atom, Class),
+    members_of_class(Class, Names),
+    (   atom(Name)
+    ->  memberchk(Name, Names)
+    ;   member(Name, Names)
+    ).
+
+%   The members of a class are computed once per loaded K (load_ontology/1
+%   and load_scene/1 forget them), as answering them walks the whole scene.
+members_of_class(Class, Names) :-
+    (   class_members(Class, Cached)
+    ->  Names = Cached
+    ;   manip_iri(Class, ClassIRI),
+        findall(N, ( individual(N, IRI), rdfs_individual_of(IRI, ClassIRI) ), Found),
+        sort(Found, Names),
+        assertz(class_members(Class, Names))
+    ).
 
 %!  value(+Name, +Property, -Value) is semidet.
 %
@@ -121,6 +148,22 @@ individual_of(Name, Class) :-
 %   individual Name.
 
 value(Name, Property, Value) :-
+    atom(Name),
+    atom(Property),
+    !,
+    (   value_memo(Name, Property, Known)
+    ->  true
+    ;   (   value_in_graph(Name, Property, V)
+        ->  Known = some(V)
+        ;   Known = none
+        ),
+        assertz(value_memo(Name, Property, Known))
+    ),
+    Known = some(Value).
+value(Name, Property, Value) :-
+    value_in_graph(Name, Property, Value).
+
+value_in_graph(Name, Property, Value) :-
     individual(Name, IRI),
     manip_iri(Property, P),
     rdf(IRI, P, Literal),
@@ -146,6 +189,22 @@ atom_number_or_atom(Lexical, Value) :-
 %   manip:Property.
 
 related(Name, Property, Other) :-
+    atom(Name),
+    atom(Property),
+    !,
+    (   related_memo(Name, Property, Known)
+    ->  true
+    ;   findall(O, related_in_graph(Name, Property, O), Known),
+        assertz(related_memo(Name, Property, Known))
+    ),
+    (   atom(Other)
+    ->  memberchk(Other, Known)
+    ;   member(Other, Known)
+    ).
+related(Name, Property, Other) :-
+    related_in_graph(Name, Property, Other).
+
+related_in_graph(Name, Property, Other) :-
     manip_iri(Property, P),
     individual(Name, IRI),
     rdf(IRI, P, OtherIRI),

@@ -21,5 +21,17 @@ test(malformed_file_named, [error(syntax_error(owl(File, _))), cleanup(load_fixt
     sub_atom(File, _, _, 0, 'broken.owl').
 test(scene_name, S == fixture_scene) :-
     scene_loaded(S).
+test(another_scene_replaces_remembered_answers, [cleanup(load_fixture)]) :-
+    value(goal_area, regionRadius, _),
+    findall(N, individual_of(N, 'FixedObject'), [pillar]),
+    related(trolley, hasElement, _),
+    module_property(test_world, file(F)), file_directory_name(F, Dir),
+    atomic_list_concat([Dir, '/../scenes/paper_room/paper_room.owl'], PaperRoom),
+    load_scene(PaperRoom),
+    \+ value(goal_area, regionRadius, _),
+    \+ related(trolley, hasElement, _),
+    findall(N, individual_of(N, 'FixedObject'), Fixed),
+    Fixed \== [pillar],
+    related(car, hasElement, _).
 
 :- end_tests(ontology).

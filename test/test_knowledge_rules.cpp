@@ -6,7 +6,6 @@
 
 #include <gtest/gtest.h>
 
-#include <set>
 
 using namespace ontological_planner::core;
 
@@ -91,31 +90,18 @@ TEST(Rule6, ForbiddenContactFlagInvalidatesTheState)
   EXPECT_FALSE(checker.isValid(state.get()));
 }
 
-TEST(Rule7, BiasGoesToARandomValidRegionOfTheOccupier)
+TEST(Rule7, BiasGoesToTheValidRegionsOfTheConstrainedOccupier)
 {
   const auto k = knowledge();
-  const std::vector<Pose2D> poses = {{-2, -1, 0}, kCarPose, {3, 0, 0}, {-2, 2, 0}};
-  std::set<size_t> chosen;
-  for (unsigned seed = 0; seed < 50; ++seed)
-  {
-    std::mt19937 rng(seed);
-    const auto region = biasRegion(k, kappa(true, true), poses, rng);
-    ASSERT_TRUE(region.has_value());
-    chosen.insert(*region);
-  }
-  EXPECT_EQ(chosen, (std::set<size_t>{0, 1}));
-  std::mt19937 rng(1);
-  EXPECT_EQ(biasRegion(k, kappa(false, true), poses, rng), std::optional<size_t>(1));
+  EXPECT_EQ(biasRegions(k, kappa(true, true)), (std::vector<size_t>{0, 1}));
+  EXPECT_EQ(biasRegions(k, kappa(false, true)), (std::vector<size_t>{1}));
+  EXPECT_EQ(biasRegions(k, kappa(true, false)), (std::vector<size_t>{0}));
 }
 
-TEST(Rule7, StandardBiasOnceInsideOrWhenFree)
+TEST(Rule7, StandardBiasWhenTheGoalIsFreeOrHasNoConstrainedOccupier)
 {
   const auto k = knowledge();
-  std::mt19937 rng(3);
-  const std::vector<Pose2D> inside = {{-0.8, 0.0, 0}, kCarPose, {3, 0, 0}, {-2, 2, 0}};
-  EXPECT_FALSE(biasRegion(k, kappa(true, true), inside, rng).has_value());
-  const std::vector<Pose2D> outside = {{-2, -1, 0}, kCarPose, {3, 0, 0}, {-2, 2, 0}};
-  EXPECT_FALSE(biasRegion(k, kappa(true, true, {}), outside, rng).has_value());       // goal free
-  EXPECT_FALSE(biasRegion(k, kappa(true, true, {kBox}), outside, rng).has_value());   // free occupier
-  EXPECT_FALSE(biasRegion(k, kappa(false, false), outside, rng).has_value());         // no valid region
+  EXPECT_TRUE(biasRegions(k, kappa(true, true, {})).empty());       // goal free
+  EXPECT_TRUE(biasRegions(k, kappa(true, true, {kBox})).empty());   // free occupier
+  EXPECT_TRUE(biasRegions(k, kappa(false, false)).empty());         // no valid region
 }

@@ -35,6 +35,13 @@ TEST_F(GoalFixture, BiasTargetsAValidRegionWhileTheCarOccupiesTheGoal)
   EXPECT_EQ(setup.knowledge().regions[*region].body, bodyIndex(paperRoom(), "car"));
 }
 
+TEST_F(GoalFixture, ThePushRegionIsTheNearerOneWhenNeitherPushIsObstructed)
+{
+  const auto& regions = setup.knowledge().regions;
+  EXPECT_LT(regions[*goal.pushRegion(withPoses(-2.2, -1.2, 1.2).get())].local.cx, 0.0);  // rear
+  EXPECT_GT(regions[*goal.pushRegion(withPoses(2.6, 0.6, 1.2).get())].local.cx, 0.0);    // front
+}
+
 TEST_F(GoalFixture, DistanceLeadsToTheRegionNotTheGoal)
 {
   const auto region = *goal.pushRegion(withPoses(-2.2, -1.2, 1.2).get());
@@ -74,6 +81,25 @@ TEST_F(GoalFixture, SamplesPutTheRobotInTheRegionThenInTheGoal)
   const auto& model = setup.knowledge().regions[*region];
   EXPECT_TRUE(pointInBox(poses[setup.knowledge().robot].x, poses[setup.knowledge().robot].y,
                          toWorld(poses[model.body], model.local)));
+}
+
+TEST(CorridorGoal, ThePushThatJamsTheCarAgainstTheWallIsAvoided)
+{
+  const Scene corridor = loadScene(kSource + "/scenes/corridor/scene.yaml");
+  PlanningSetup setup(corridor, reasoner(), PlanningOptions());
+  KnowledgeGoal goal(setup.spaceInformation(), setup, 1);
+  const auto kappa = setup.propagator().knowledgeOf(setup.initialState().get());
+  ASSERT_TRUE(kappa != nullptr);
+  std::vector<Pose2D> poses;
+  setup.physics().poses(stateValues(setup.initialState().get()), poses);
+  std::optional<size_t> rear, front;
+  for (const size_t r : setup.knowledge().regionsOf(bodyIndex(corridor, "car")))
+    (setup.knowledge().regions[r].local.cx < 0 ? rear : front) = r;
+  ASSERT_TRUE(rear && front);
+  EXPECT_TRUE(goal.pushObstructed(poses, *kappa, *rear));    // pushing towards +x runs into the east wall
+  EXPECT_FALSE(goal.pushObstructed(poses, *kappa, *front));
+  // the robot starts west of the car, nearer the rear region, and is sent to the front one
+  EXPECT_EQ(goal.pushRegion(setup.initialState().get()), front);
 }
 
 class PaperExperiment : public ::testing::TestWithParam<std::string>

@@ -9,7 +9,6 @@ KnowledgeGoal::KnowledgeGoal(const ompl::base::SpaceInformationPtr& si, Planning
   , setup_(setup)
   , scene_(setup.scene())
   , knowledge_(setup.knowledge())
-  , seed_(seed)
   , robot_x_(static_cast<unsigned int>(setup.stateSpace().positionIndex(setup.knowledge().robot)))
   , best_(si->allocState())
   , best_distance_(std::numeric_limits<double>::infinity())
@@ -68,20 +67,52 @@ double KnowledgeGoal::robotDistanceToGoal(const std::vector<Pose2D>& poses) cons
   return std::max(0.0, std::hypot(r.x - scene_.goal_x, r.y - scene_.goal_y) - knowledge_.task.goal_radius);
 }
 
+bool KnowledgeGoal::pushObstructed(const std::vector<Pose2D>& poses, const InstantiatedKnowledge& kappa,
+                                   size_t region) const
+{
+  const RegionModel& model = knowledge_.regions[region];
+  const double travel = remainingPush(poses, region) + kPushClearance;
+  // the body's footprint swept along the push direction (the inverse of the face normal), in its frame
+  const double nx = -std::cos(model.local.yaw), ny = -std::sin(model.local.yaw);
+  PlanarBox swept = local_boxes_[model.body];
+  swept.cx += nx * travel / 2.0;
+  swept.cy += ny * travel / 2.0;
+  swept.hx += std::abs(nx) * travel / 2.0;
+  swept.hy += std::abs(ny) * travel / 2.0;
+  const PlanarBox world = toWorld(poses[model.body], swept);
+  for (size_t b = 0; b < poses.size(); ++b)
+    if (b != model.body && b != knowledge_.robot && effectiveClass(knowledge_, kappa, b) == BodyClass::Fixed &&
+        boxesOverlap(world, toWorld(poses[b], local_boxes_[b])))
+      return true;
+  return false;
+}
+
+double KnowledgeGoal::pushCost(const std::vector<Pose2D>& poses, size_t region) const
+{
+  const Pose2D& robot = poses[knowledge_.robot];
+  const RegionModel& model = knowledge_.regions[region];
+  const PlanarBox box = toWorld(poses[model.body], model.local);
+  const double to_region = pointInBox(robot.x, robot.y, box) ? 0.0 : std::hypot(robot.x - box.cx, robot.y - box.cy);
+  return to_region + remainingPush(poses, region);
+}
+
 std::optional<size_t> KnowledgeGoal::pushRegion(const InstantiatedKnowledge& kappa) const
 {
-  const auto occupant = constrainedGoalOccupant(knowledge_, kappa);
-  if (!occupant)
-    return std::nullopt;
-  std::mt19937 choice(seed_);  // the same random choice for every state of this run
-  if (const auto target = biasRegion(knowledge_, kappa, poses_, choice))
-    return target;
-  const Pose2D& robot = poses_[knowledge_.robot];
-  for (const size_t r : knowledge_.regionsOf(*occupant))
-    if (regionValid(kappa, r) &&
-        pointInBox(robot.x, robot.y, toWorld(poses_[*occupant], knowledge_.regions[r].local)))
-      return r;
-  return std::nullopt;
+  std::optional<size_t> best;
+  bool best_obstructed = true;
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (const size_t r : biasRegions(knowledge_, kappa))
+  {
+    const bool obstructed = pushObstructed(poses_, kappa, r);
+    const double cost = pushCost(poses_, r);
+    if ((best_obstructed && !obstructed) || (obstructed == best_obstructed && cost < best_cost))
+    {
+      best = r;
+      best_obstructed = obstructed;
+      best_cost = cost;
+    }
+  }
+  return best;
 }
 
 std::optional<size_t> KnowledgeGoal::pushRegion(const ompl::base::State* state) const
@@ -103,10 +134,7 @@ double KnowledgeGoal::distanceGoal(const ompl::base::State* state) const
   const auto region = pushRegion(*kappa);
   if (!region)
     return std::max(0.0, goalPenetration(poses_, *occupant)) + robotDistanceToGoal(poses_);
-  const Pose2D& robot = poses_[knowledge_.robot];
-  const PlanarBox box = toWorld(poses_[*occupant], knowledge_.regions[*region].local);
-  const double to_region = pointInBox(robot.x, robot.y, box) ? 0.0 : std::hypot(robot.x - box.cx, robot.y - box.cy);
-  return to_region + remainingPush(poses_, *region);
+  return pushCost(poses_, *region);
 }
 
 bool KnowledgeGoal::isSatisfied(const ompl::base::State* state, double* distance) const

@@ -54,22 +54,14 @@ std::optional<size_t> constrainedGoalOccupant(const AbstractKnowledge& k, const 
   return std::nullopt;
 }
 
-std::optional<size_t> biasRegion(const AbstractKnowledge& k, const InstantiatedKnowledge& kappa,
-                                 const std::vector<Pose2D>& poses, std::mt19937& rng)
+std::vector<size_t> biasRegions(const AbstractKnowledge& k, const InstantiatedKnowledge& kappa)
 {
-  const auto occupant = constrainedGoalOccupant(k, kappa);
-  if (!occupant)
-    return std::nullopt;
-  const Pose2D& robot = poses[k.robot];
-  if (robotInValidRegionOf(k, kappa, *occupant, poses[*occupant], robot.x, robot.y))
-    return std::nullopt;
   std::vector<size_t> valid;
-  for (const size_t r : k.regionsOf(*occupant))
-    if (regionValid(kappa, r))
-      valid.push_back(r);
-  if (valid.empty())
-    return std::nullopt;
-  return valid[std::uniform_int_distribution<size_t>(0, valid.size() - 1)(rng)];
+  if (const auto occupant = constrainedGoalOccupant(k, kappa))
+    for (const size_t r : k.regionsOf(*occupant))
+      if (regionValid(kappa, r))
+        valid.push_back(r);
+  return valid;
 }
 
 }  // namespace ontological_planner::core

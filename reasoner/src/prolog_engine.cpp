@@ -15,9 +15,27 @@ void attachThread()
     throw ReasonerError("cannot attach a Prolog engine to this thread");
 }
 
+/**
+ * Frees, when it goes out of scope, the text buffers that PL_get_*chars(BUF_STACK) allocate meanwhile.
+ * Inside a foreign predicate Prolog does this on return; for calls from C++ nothing else does, and every
+ * converted answer would stay allocated.
+ */
+class StringBufferScope
+{
+public:
+  StringBufferScope() { PL_mark_string_buffers(&mark_); }
+  ~StringBufferScope() { PL_release_string_buffers_from_mark(mark_); }
+  StringBufferScope(const StringBufferScope&) = delete;
+  StringBufferScope& operator=(const StringBufferScope&) = delete;
+
+private:
+  buf_mark_t mark_{};
+};
+
 /** Text of a Prolog exception term, as SWI-Prolog would print it. */
 std::string exceptionText(term_t exception)
 {
+  const StringBufferScope buffers;
   fid_t frame = PL_open_foreign_frame();
   term_t args = PL_new_term_refs(2);
   PL_put_term(args, exception);
@@ -113,6 +131,7 @@ std::vector<std::vector<PrologValue>> PrologEngine::solutions(const std::string&
                                                               const std::vector<PrologArg>& args)
 {
   attachThread();
+  const StringBufferScope buffers;
   const int arity = static_cast<int>(args.size());
   fid_t frame = PL_open_foreign_frame();
   term_t terms = PL_new_term_refs(arity);

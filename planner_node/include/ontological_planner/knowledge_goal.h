@@ -7,7 +7,6 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <mutex>
-#include <random>
 
 namespace ontological_planner::core
 {
@@ -16,9 +15,9 @@ namespace ontological_planner::core
  * region. With knowledge (section II-C, rule 7) the planner is guided, through both channels planners use:
  *
  *  - distanceGoal (KPIECE1, PDST, EST, SST): while a constraint-oriented body occupies the goal, the distance
- *    of the robot to one of that body's valid manipulation regions (chosen at random per run) plus how
- *    far the body must still be pushed from there to clear the goal region (pushing progress); once the
- *    goal is free, the distance of the robot to the goal;
+ *    of the robot to the push region (see pushRegion) plus how far the body must still be pushed from there
+ *    to clear the goal region (pushing progress); once the goal is free, the distance of the robot to the
+ *    goal;
  *  - sampleGoal (RRT): the best state seen so far (the furthest push) with the robot placed in the bias
  *    region, or inside the goal circle once the goal is free.
  *
@@ -47,21 +46,33 @@ public:
    */
   double remainingPush(const std::vector<Pose2D>& poses, size_t region) const;
   /**
-   * \brief The manipulation region the robot should be in, in this state: the bias target of rule 7, or
-   * while pushing the valid region of the goal occupier the robot is in; none when the goal is not
-   * occupied by a constrained body (or it has no valid region).
+   * \brief The manipulation region the robot should push from, in this state: of the valid regions of the
+   * constrained goal occupier (rule 7), those from which pushing clears the goal without running the body
+   * into a fixed one are preferred (see pushObstructed), and among them the one with the lowest robot
+   * distance plus remaining push; none when the goal is not occupied by a constrained body or it has no
+   * valid region.
    */
   std::optional<size_t> pushRegion(const ompl::base::State* state) const;
+  /**
+   * \brief True when pushing the owner of region from it far enough to clear the goal (remainingPush plus
+   * kPushClearance) would sweep its footprint into a fixed body (a wall, or a constrained body without
+   * a valid region) at poses.
+   */
+  bool pushObstructed(const std::vector<Pose2D>& poses, const InstantiatedKnowledge& kappa, size_t region) const;
+
+  /** \brief Margin (m) beyond the push that clears the goal that the pushed body needs free. */
+  static constexpr double kPushClearance = 0.05;
 
 private:
   double robotDistanceToGoal(const std::vector<Pose2D>& poses) const;
   /** pushRegion for poses_ (already read) and their kappa. */
   std::optional<size_t> pushRegion(const InstantiatedKnowledge& kappa) const;
+  /** Distance of the robot to region (0 inside) plus the push still needed from there, at poses. */
+  double pushCost(const std::vector<Pose2D>& poses, size_t region) const;
 
   PlanningSetup& setup_;
   const Scene& scene_;
   const AbstractKnowledge& knowledge_;
-  unsigned int seed_;
   unsigned int robot_x_;
   std::vector<PlanarBox> local_boxes_;
   mutable std::vector<Pose2D> poses_;

@@ -5,7 +5,6 @@
 #include "ontological_planner/planar_geometry.h"
 
 #include <optional>
-#include <random>
 #include <vector>
 
 namespace ontological_planner::core
@@ -41,12 +40,11 @@ bool collisionable(const AbstractKnowledge& k, const InstantiatedKnowledge& kapp
 std::optional<size_t> constrainedGoalOccupant(const AbstractKnowledge& k, const InstantiatedKnowledge& kappa);
 
 /**
- * \brief Rule 7: while the goal is occupied by a constrained body, the bias target is one of its valid
- * manipulation regions, chosen at random; none (standard goal bias) when the goal is free, when the
- * occupier has no valid region, or once the robot is inside one of its valid regions.
+ * \brief Rule 7: while the goal is occupied by a constrained body, the bias goes to its valid manipulation
+ * regions (the candidates returned here, in K's order); none (standard goal bias) when the goal is free
+ * or the occupier has no valid region.
  */
-std::optional<size_t> biasRegion(const AbstractKnowledge& k, const InstantiatedKnowledge& kappa,
-                                 const std::vector<Pose2D>& poses, std::mt19937& rng);
+std::vector<size_t> biasRegions(const AbstractKnowledge& k, const InstantiatedKnowledge& kappa);
 
 }  // namespace ontological_planner::core
 
