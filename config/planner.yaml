@@ -3,4 +3,4 @@ goal_bias: 0.05          # probability of expanding towards the goal
 propagation_step: 0.05   # s per propagation step (a multiple of the scene's physics step)
 min_control_steps: 1     # shortest control duration, in propagation steps
 max_control_steps: 20    # longest control duration, in propagation steps
-projection_cell: 0.25    # m, cell of the robot-position projection (KPIECE1, PDST, EST)
+projection_cell: 0.25    # m, cell of the projection (robot position; with knowledge also the push) for KPIECE1, PDST, EST

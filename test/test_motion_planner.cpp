@@ -83,6 +83,24 @@ TEST_F(GoalFixture, SamplesPutTheRobotInTheRegionThenInTheGoal)
                          toWorld(poses[model.body], model.local)));
 }
 
+TEST_F(GoalFixture, WithKnowledgeTheProjectionSeesTheCarBeingPushed)
+{
+  setup.spaceInformation()->setup();  // registers the projections
+  const auto projection = setup.stateSpace().getDefaultProjection();
+  ASSERT_EQ(projection->getDimension(), 3u);
+  Eigen::VectorXd before(3), after(3);
+  projection->project(withPoses(0.45, 0.6, 1.2).get(), before);
+  projection->project(withPoses(0.45, 0.6, 1.7).get(), after);
+  EXPECT_DOUBLE_EQ(before[0], after[0]);
+  EXPECT_NEAR(after[2] - before[2], 0.5, 1e-12);
+
+  PlanningOptions baseline;
+  baseline.use_knowledge = false;
+  PlanningSetup plain(paperRoom(), reasoner(), baseline);
+  plain.spaceInformation()->setup();
+  EXPECT_EQ(plain.stateSpace().getDefaultProjection()->getDimension(), 2u);
+}
+
 TEST(CorridorGoal, ThePushThatJamsTheCarAgainstTheWallIsAvoided)
 {
   const Scene corridor = loadScene(kSource + "/scenes/corridor/scene.yaml");

@@ -1,5 +1,7 @@
 #include "ontological_planner/planning_setup.h"
 
+#include "ontological_planner/knowledge_rules.h"
+
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 
 #include <cmath>
@@ -16,9 +18,16 @@ PlanningSetup::PlanningSetup(const Scene& scene, Reasoner& reasoner, const Plann
   : scene_(scene), knowledge_(knowledge)
 {
   physics_ = std::make_unique<PhysicsWorld>(scene, knowledge_);
+  std::optional<size_t> body_to_push;
   if (options.use_knowledge)
+  {
     instantiator_ = std::make_unique<KnowledgeInstantiator>(reasoner, scene, knowledge_, options.knowledge_mode);
-  space_ = std::make_shared<WorldStateSpace>(*physics_, scene, knowledge_.task.max_speed, options.projection_cell);
+    std::vector<Pose2D> poses;
+    physics_->poses(physics_->initialState().data(), poses);
+    body_to_push = constrainedGoalOccupant(knowledge_, *instantiator_->instantiate(poses));
+  }
+  space_ = std::make_shared<WorldStateSpace>(*physics_, scene, knowledge_.task.max_speed, options.projection_cell,
+                                             body_to_push);
   auto controls = std::make_shared<ompl::control::RealVectorControlSpace>(space_, 2);
   ompl::base::RealVectorBounds bounds(2);
   bounds.setLow(-knowledge_.task.max_speed);

@@ -27,15 +27,57 @@ private:
   unsigned int x_;
   double cell_;
 };
+
+/**
+ * Projection on the robot's planar position and on how far a body to be pushed has moved along its initial
+ * heading, so that a robot at the same place before and after a push falls in different cells.
+ */
+class RobotAndPushProjection : public ompl::base::ProjectionEvaluator
+{
+public:
+  RobotAndPushProjection(const ompl::base::StateSpace* space, unsigned int robot_x, unsigned int body_x,
+                         const Pose2D& body_start, double cell)
+    : ompl::base::ProjectionEvaluator(space)
+    , robot_x_(robot_x)
+    , body_x_(body_x)
+    , start_(body_start)
+    , cos_(std::cos(body_start.yaw))
+    , sin_(std::sin(body_start.yaw))
+    , cell_(cell)
+  {
+  }
+  unsigned int getDimension() const override { return 3; }
+  void defaultCellSizes() override { cellSizes_ = {cell_, cell_, cell_}; }
+  void project(const ompl::base::State* state, Eigen::Ref<Eigen::VectorXd> projection) const override
+  {
+    const double* v = state->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+    projection[0] = v[robot_x_];
+    projection[1] = v[robot_x_ + 1];
+    projection[2] = (v[body_x_] - start_.x) * cos_ + (v[body_x_ + 1] - start_.y) * sin_;
+  }
+
+private:
+  unsigned int robot_x_, body_x_;
+  Pose2D start_;
+  double cos_, sin_;
+  double cell_;
+};
 }  // namespace
 
 WorldStateSpace::WorldStateSpace(const PhysicsWorld& physics, const Scene& scene, double max_speed,
-                                 double projection_cell)
+                                 double projection_cell, std::optional<size_t> body_to_push)
   : ompl::base::RealVectorStateSpace(static_cast<unsigned int>(physics.stateDimension() + 1))
   , physics_(physics)
   , flag_(static_cast<unsigned int>(physics.stateDimension()))
   , projection_cell_(projection_cell)
 {
+  if (body_to_push && physics.stateOffset(*body_to_push) >= 0)
+  {
+    body_to_push_ = body_to_push;
+    std::vector<Pose2D> poses;
+    physics.poses(physics.initialState().data(), poses);
+    body_to_push_start_ = poses[*body_to_push];
+  }
   setName("World" + getName());
   ompl::base::RealVectorBounds bounds(getDimension());
   const double v_max = std::max(10.0, 5 * max_speed);
@@ -86,7 +128,12 @@ double WorldStateSpace::distance(const ompl::base::State* a, const ompl::base::S
 void WorldStateSpace::registerProjections()
 {
   const auto x = static_cast<unsigned int>(physics_.stateOffset(physics_.robot()));
-  registerDefaultProjection(std::make_shared<RobotPositionProjection>(this, x, projection_cell_));
+  if (body_to_push_)
+    registerDefaultProjection(std::make_shared<RobotAndPushProjection>(
+        this, x, static_cast<unsigned int>(physics_.stateOffset(*body_to_push_)), body_to_push_start_,
+        projection_cell_));
+  else
+    registerDefaultProjection(std::make_shared<RobotPositionProjection>(this, x, projection_cell_));
 }
 
 }  // namespace ontological_planner::core

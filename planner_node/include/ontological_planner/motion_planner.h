@@ -17,7 +17,7 @@ struct PlannerParameters
   double propagation_step{0.05};      ///< s per propagation step
   unsigned int min_control_steps{1};  ///< shortest control duration, in propagation steps
   unsigned int max_control_steps{20}; ///< longest control duration, in propagation steps
-  double projection_cell{0.25};       ///< m, cell size of the robot-position projection (KPIECE1, PDST, EST)
+  double projection_cell{0.25};       ///< m, cell size of the projection (KPIECE1, PDST, EST)
 };
 
 /** \brief A planning request. */

@@ -17,7 +17,7 @@ struct PlanningOptions
   double propagation_step{0.05};     ///< s per OMPL propagation step (a multiple of the ODE step)
   unsigned int min_control_steps{1};  ///< control duration bounds, in propagation steps
   unsigned int max_control_steps{20};
-  double projection_cell{0.25};       ///< m, cell size of the robot-position projection
+  double projection_cell{0.25};       ///< m, cell size of the projection (robot position, push displacement)
 };
 
 /**

@@ -5,6 +5,8 @@
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
+#include <optional>
+
 namespace ontological_planner::core
 {
 /** \brief The doubles of a WorldStateSpace state. */
@@ -23,13 +25,15 @@ inline double* stateValues(ompl::base::State* state)
  * \brief OMPL state space of world states q_t = {s_0..s_n, t}: the PhysicsWorld state vector followed by
  * one flag set when the propagation that produced the state made a forbidden contact.
  *
- * Distance counts only planar positions (robot and movable bodies); the default projection is the
- * robot's (x, y), for KPIECE1, PDST and EST.
+ * Distance counts only planar positions (robot and movable bodies). The default projection (KPIECE1, PDST,
+ * EST) is the robot's (x, y), plus, when a body to push is given (knowledge names the constrained body on the
+ * goal), that body's displacement along its initial heading.
  */
 class WorldStateSpace : public ompl::base::RealVectorStateSpace
 {
 public:
-  WorldStateSpace(const PhysicsWorld& physics, const Scene& scene, double max_speed, double projection_cell);
+  WorldStateSpace(const PhysicsWorld& physics, const Scene& scene, double max_speed, double projection_cell,
+                  std::optional<size_t> body_to_push = std::nullopt);
 
   double distance(const ompl::base::State* a, const ompl::base::State* b) const override;
   void registerProjections() override;
@@ -43,6 +47,8 @@ private:
   const PhysicsWorld& physics_;
   unsigned int flag_;
   double projection_cell_;
+  std::optional<size_t> body_to_push_;
+  Pose2D body_to_push_start_;
   std::vector<unsigned int> planar_;  ///< x indices of the dynamic bodies
 };
 
