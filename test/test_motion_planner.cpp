@@ -118,6 +118,16 @@ TEST(CorridorGoal, ThePushThatJamsTheCarAgainstTheWallIsAvoided)
   EXPECT_FALSE(goal.pushObstructed(poses, *kappa, *front));
   // the robot starts west of the car, nearer the rear region, and is sent to the front one
   EXPECT_EQ(goal.pushRegion(setup.initialState().get()), front);
+
+  // pushed from the rear until it hits the east wall, the car is jammed: that state is a dead end and
+  // must look worse than the start, although the robot is in the (only valid) region, pushing
+  auto jammed = setup.initialState();
+  const auto r = static_cast<unsigned int>(setup.stateSpace().positionIndex(setup.knowledge().robot));
+  const auto c = static_cast<unsigned int>(setup.stateSpace().positionIndex(bodyIndex(corridor, "car")));
+  jammed[c] = 2.45;
+  jammed[r] = 1.74;
+  EXPECT_EQ(goal.pushRegion(jammed.get()), rear);
+  EXPECT_GT(goal.distanceGoal(jammed.get()), goal.distanceGoal(setup.initialState().get()));
 }
 
 class PaperExperiment : public ::testing::TestWithParam<std::string>

@@ -16,6 +16,7 @@ KnowledgeGoal::KnowledgeGoal(const ompl::base::SpaceInformationPtr& si, Planning
   setThreshold(0.0);
   for (const auto& body : scene_.bodies)
     local_boxes_.push_back(body.footprint());
+  obstruction_penalty_ = 2.0 * std::hypot(scene_.x_max - scene_.x_min, scene_.y_max - scene_.y_min);
   rng_.setLocalSeed(seed);
   si->copyState(best_, setup.initialState().get());
 }
@@ -96,21 +97,14 @@ double KnowledgeGoal::pushCost(const std::vector<Pose2D>& poses, size_t region) 
   return to_region + remainingPush(poses, region);
 }
 
-std::optional<size_t> KnowledgeGoal::pushRegion(const InstantiatedKnowledge& kappa) const
+std::optional<KnowledgeGoal::PushChoice> KnowledgeGoal::choosePush(const InstantiatedKnowledge& kappa) const
 {
-  std::optional<size_t> best;
-  bool best_obstructed = true;
-  double best_cost = std::numeric_limits<double>::infinity();
+  std::optional<PushChoice> best;
   for (const size_t r : biasRegions(knowledge_, kappa))
   {
-    const bool obstructed = pushObstructed(poses_, kappa, r);
-    const double cost = pushCost(poses_, r);
-    if ((best_obstructed && !obstructed) || (obstructed == best_obstructed && cost < best_cost))
-    {
-      best = r;
-      best_obstructed = obstructed;
-      best_cost = cost;
-    }
+    const double cost = pushCost(poses_, r) + (pushObstructed(poses_, kappa, r) ? obstruction_penalty_ : 0.0);
+    if (!best || cost < best->cost)
+      best = PushChoice{r, cost};
   }
   return best;
 }
@@ -121,7 +115,8 @@ std::optional<size_t> KnowledgeGoal::pushRegion(const ompl::base::State* state) 
   if (!kappa)
     return std::nullopt;
   setup_.physics().poses(stateValues(state), poses_);
-  return pushRegion(*kappa);
+  const auto choice = choosePush(*kappa);
+  return choice ? std::optional<size_t>(choice->region) : std::nullopt;
 }
 
 double KnowledgeGoal::distanceGoal(const ompl::base::State* state) const
@@ -131,10 +126,10 @@ double KnowledgeGoal::distanceGoal(const ompl::base::State* state) const
   const auto occupant = kappa ? constrainedGoalOccupant(knowledge_, *kappa) : std::nullopt;
   if (!occupant)
     return robotDistanceToGoal(poses_);
-  const auto region = pushRegion(*kappa);
-  if (!region)
+  const auto choice = choosePush(*kappa);
+  if (!choice)
     return std::max(0.0, goalPenetration(poses_, *occupant)) + robotDistanceToGoal(poses_);
-  return pushCost(poses_, *region);
+  return choice->cost;
 }
 
 bool KnowledgeGoal::isSatisfied(const ompl::base::State* state, double* distance) const

@@ -16,8 +16,8 @@ namespace ontological_planner::core
  *
  *  - distanceGoal (KPIECE1, PDST, EST, SST): while a constraint-oriented body occupies the goal, the distance
  *    of the robot to the push region (see pushRegion) plus how far the body must still be pushed from there
- *    to clear the goal region (pushing progress); once the goal is free, the distance of the robot to the
- *    goal;
+ *    to clear the goal region (pushing progress), plus a penalty when that push is obstructed (a state in
+ *    which the body got jammed is a dead end); once the goal is free, the distance of the robot to the goal;
  *  - sampleGoal (RRT): the best state seen so far (the furthest push) with the robot placed in the bias
  *    region, or inside the goal circle once the goal is free.
  *
@@ -65,8 +65,13 @@ public:
 
 private:
   double robotDistanceToGoal(const std::vector<Pose2D>& poses) const;
-  /** pushRegion for poses_ (already read) and their kappa. */
-  std::optional<size_t> pushRegion(const InstantiatedKnowledge& kappa) const;
+  struct PushChoice
+  {
+    size_t region;
+    double cost;  ///< pushCost, plus obstruction_penalty_ when the push is obstructed
+  };
+  /** The push region for poses_ (already read) and their kappa, with its cost (the goal distance). */
+  std::optional<PushChoice> choosePush(const InstantiatedKnowledge& kappa) const;
   /** Distance of the robot to region (0 inside) plus the push still needed from there, at poses. */
   double pushCost(const std::vector<Pose2D>& poses, size_t region) const;
 
@@ -75,6 +80,7 @@ private:
   const AbstractKnowledge& knowledge_;
   unsigned int robot_x_;
   std::vector<PlanarBox> local_boxes_;
+  double obstruction_penalty_;  ///< twice the scene's diagonal: worse than any unobstructed push
   mutable std::vector<Pose2D> poses_;
   mutable ompl::RNG rng_;
   mutable std::mutex best_mutex_;
