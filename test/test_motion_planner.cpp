@@ -171,6 +171,22 @@ TEST(MotionPlanner, BaselineRunsAndAsksNoReasoner)
   EXPECT_GT(result.tree_states, 0u);
 }
 
+TEST(MotionPlanner, ReSimulationFromTheStartAgreesWithTheTree)
+{
+  // with 8 bodies several contacts happen per step; before the broad phase's pairs were sorted, their
+  // order depended on what had been simulated before, and this plan's re-simulation met a forbidden
+  // contact the tree had not
+  const Scene clutter = loadScene(kSource + "/scenes/clutter_8/scene.yaml");
+  MotionPlanner planner(clutter, reasoner());
+  PlanRequest request;
+  request.planner = "RRT";
+  request.seed = 20;
+  request.time_limit = 10.0;
+  const auto result = planner.plan(request);
+  EXPECT_TRUE(result.exact);
+  EXPECT_TRUE(result.success) << result.message;
+}
+
 TEST(MotionPlanner, SameSeedSamePath)
 {
   MotionPlanner planner(paperRoom(), reasoner());

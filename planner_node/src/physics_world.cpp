@@ -1,5 +1,6 @@
 #include "ontological_planner/physics_world.h"
 
+#include <algorithm>
 #include <cmath>
 #include <mutex>
 
@@ -227,7 +228,20 @@ bool PhysicsWorld::step(double vx, double vy, const ContactPolicy& policy)
   dJointSetPlane2DAngleParam(robot_drive_, dParamVel, 0.0);
   policy_ = &policy;
   forbidden_contact_ = false;
+  near_pairs_.clear();
   dSpaceCollide(space_, this, &PhysicsWorld::nearCallback);
+  // The space hands out pairs in an order that depends on which geoms moved earlier, and QuickStep's
+  // answer depends on the order of its contacts: sorted by body index, the next state depends on the
+  // state alone, whatever was simulated before.
+  const auto index = [](dGeomID g) { return reinterpret_cast<size_t>(dGeomGetData(g)); };
+  for (auto& pair : near_pairs_)
+    if (index(pair.first) > index(pair.second))
+      std::swap(pair.first, pair.second);
+  std::sort(near_pairs_.begin(), near_pairs_.end(), [&](const auto& l, const auto& r) {
+    return std::make_pair(index(l.first), index(l.second)) < std::make_pair(index(r.first), index(r.second));
+  });
+  for (const auto& [a, b] : near_pairs_)
+    collide(a, b);
   dWorldQuickStep(world_, step_);
   dJointGroupEmpty(contacts_);
   time_ += step_;
@@ -236,7 +250,7 @@ bool PhysicsWorld::step(double vx, double vy, const ContactPolicy& policy)
 
 void PhysicsWorld::nearCallback(void* self, dGeomID a, dGeomID b)
 {
-  static_cast<PhysicsWorld*>(self)->collide(a, b);
+  static_cast<PhysicsWorld*>(self)->near_pairs_.emplace_back(a, b);
 }
 
 void PhysicsWorld::collide(dGeomID a, dGeomID b)
