@@ -82,7 +82,6 @@ load_scene(File) :-
     (   rdf(Ontology, rdf:type, owl:'Ontology', Graph)
     ->  true
     ;   rdf_unload_graph(Graph),
-        forget_memos,
         domain_error(scene_ontology, File)
     ),
     atom_concat(Ontology, '#', Namespace),

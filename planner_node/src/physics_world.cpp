@@ -233,15 +233,9 @@ bool PhysicsWorld::step(double vx, double vy, const ContactPolicy& policy)
   // The space hands out pairs in an order that depends on which geoms moved earlier, and QuickStep's
   // answer depends on the order of its contacts: sorted by body index, the next state depends on the
   // state alone, whatever was simulated before.
-  const auto index = [](dGeomID g) { return reinterpret_cast<size_t>(dGeomGetData(g)); };
-  for (auto& pair : near_pairs_)
-    if (index(pair.first) > index(pair.second))
-      std::swap(pair.first, pair.second);
-  std::sort(near_pairs_.begin(), near_pairs_.end(), [&](const auto& l, const auto& r) {
-    return std::make_pair(index(l.first), index(l.second)) < std::make_pair(index(r.first), index(r.second));
-  });
+  std::sort(near_pairs_.begin(), near_pairs_.end());
   for (const auto& [a, b] : near_pairs_)
-    collide(a, b);
+    collide(geoms_[a], geoms_[b]);
   dWorldQuickStep(world_, step_);
   dJointGroupEmpty(contacts_);
   time_ += step_;
@@ -250,7 +244,9 @@ bool PhysicsWorld::step(double vx, double vy, const ContactPolicy& policy)
 
 void PhysicsWorld::nearCallback(void* self, dGeomID a, dGeomID b)
 {
-  static_cast<PhysicsWorld*>(self)->near_pairs_.emplace_back(a, b);
+  const auto index_a = reinterpret_cast<size_t>(dGeomGetData(a));
+  const auto index_b = reinterpret_cast<size_t>(dGeomGetData(b));
+  static_cast<PhysicsWorld*>(self)->near_pairs_.emplace_back(std::min(index_a, index_b), std::max(index_a, index_b));
 }
 
 void PhysicsWorld::collide(dGeomID a, dGeomID b)

@@ -63,7 +63,7 @@ public:
   size_t robot() const { return robot_; }
 
 private:
-  /** Collects the broad phase's candidate pairs into near_pairs_. */
+  /** Collects the broad phase's candidate pairs into near_pairs_, as body indices, lower first. */
   static void nearCallback(void* self, dGeomID a, dGeomID b);
   void collide(dGeomID a, dGeomID b);
 
@@ -76,7 +76,7 @@ private:
   dJointID robot_drive_{nullptr};
   std::vector<dBodyID> bodies_;  ///< per scene body (nullptr when static)
   std::vector<dGeomID> geoms_;
-  std::vector<std::pair<dGeomID, dGeomID>> near_pairs_;  ///< this step's candidate pairs
+  std::vector<std::pair<size_t, size_t>> near_pairs_;  ///< this step's candidate pairs (scene body indices)
   std::vector<size_t> dynamic_;  ///< scene indices of dynamic bodies
   std::vector<int> offset_;
   double time_{0.0};
