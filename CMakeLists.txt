@@ -49,6 +49,7 @@ add_library(op_core
   planner_node/src/knowledge_propagator.cpp
   planner_node/src/planning_setup.cpp
   planner_node/src/knowledge_goal.cpp
+  planner_node/src/knowledge_control_sampler.cpp
   planner_node/src/motion_planner.cpp)
 target_include_directories(op_core PUBLIC planner_node/include ${urdfdom_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS}
   ${ODE_INCLUDE_DIRS} /usr/include/eigen3)
@@ -109,7 +110,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_scene op_core gtest_main)
   target_compile_definitions(test_scene PRIVATE SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
-  foreach(core_test test_physics test_knowledge_rules test_knowledge_instantiator test_motion_planner)
+  foreach(core_test test_physics test_knowledge_rules test_knowledge_instantiator test_motion_planner test_guidance)
     catkin_add_gtest(${core_test} test/${core_test}.cpp)
     target_link_libraries(${core_test} op_core gtest_main)
     target_compile_definitions(${core_test} PRIVATE SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

@@ -222,6 +222,11 @@ TEST(MotionPlanner, BadRequestsGetAMessage)
   EXPECT_FALSE(result.success);
   EXPECT_NE(result.message.find("time_limit"), std::string::npos) << result.message;
   request.time_limit = 1.0;
+  request.parameters.heading_bias = 1.5;
+  result = planner.plan(request);
+  EXPECT_FALSE(result.success);
+  EXPECT_NE(result.message.find("heading_bias"), std::string::npos) << result.message;
+  request.parameters.heading_bias = 0.6;
   request.parameters.propagation_step = 0.015;
   result = planner.plan(request);
   EXPECT_FALSE(result.success);

@@ -16,6 +16,8 @@ KnowledgeGoal::KnowledgeGoal(const ompl::base::SpaceInformationPtr& si, Planning
   setThreshold(0.0);
   for (const auto& body : scene_.bodies)
     local_boxes_.push_back(body.footprint());
+  const PlanarBox& robot_box = local_boxes_[knowledge_.robot];
+  robot_clearance_ = std::hypot(robot_box.hx, robot_box.hy);
   obstruction_penalty_ = 2.0 * std::hypot(scene_.x_max - scene_.x_min, scene_.y_max - scene_.y_min);
   rng_.setLocalSeed(seed);
   si->copyState(best_, setup.initialState().get());
@@ -117,6 +119,67 @@ std::optional<size_t> KnowledgeGoal::pushRegion(const ompl::base::State* state) 
   setup_.physics().poses(stateValues(state), poses_);
   const auto choice = choosePush(*kappa);
   return choice ? std::optional<size_t>(choice->region) : std::nullopt;
+}
+
+std::array<double, 2> KnowledgeGoal::detourAround(const Pose2D& body, const PlanarBox& footprint, const Pose2D& robot,
+                                                  double target_x, double target_y) const
+{
+  const PlanarBox obstacle = toWorld(body, footprint);
+  if (!segmentCrossesBox(robot.x, robot.y, target_x, target_y, obstacle))
+    return {target_x, target_y};
+  PlanarBox inflated = obstacle;
+  inflated.hx += robot_clearance_;
+  inflated.hy += robot_clearance_;
+  std::array<double, 2> best{target_x, target_y};
+  double best_length = std::numeric_limits<double>::infinity();
+  for (const bool visible_only : {true, false})
+  {
+    for (const double sx : {-1.0, 1.0})
+      for (const double sy : {-1.0, 1.0})
+      {
+        const double c = std::cos(inflated.yaw), s = std::sin(inflated.yaw);
+        const double x = inflated.cx + c * sx * inflated.hx - s * sy * inflated.hy;
+        const double y = inflated.cy + s * sx * inflated.hx + c * sy * inflated.hy;
+        if (visible_only && segmentCrossesBox(robot.x, robot.y, x, y, obstacle))
+          continue;
+        const double length = std::hypot(x - robot.x, y - robot.y) + std::hypot(target_x - x, target_y - y);
+        if (length < best_length)
+        {
+          best_length = length;
+          best = {x, y};
+        }
+      }
+    if (std::isfinite(best_length))
+      break;
+  }
+  return best;
+}
+
+std::optional<std::array<double, 2>> KnowledgeGoal::heading(const ompl::base::State* state) const
+{
+  const auto kappa = setup_.propagator().knowledgeOf(state);
+  if (!kappa)
+    return std::nullopt;
+  setup_.physics().poses(stateValues(state), poses_);
+  const Pose2D& robot = poses_[knowledge_.robot];
+  double dx = scene_.goal_x - robot.x, dy = scene_.goal_y - robot.y;
+  if (const auto choice = constrainedGoalOccupant(knowledge_, *kappa) ? choosePush(*kappa) : std::nullopt)
+  {
+    const RegionModel& model = knowledge_.regions[choice->region];
+    const PlanarBox box = toWorld(poses_[model.body], model.local);
+    if (pointInBox(robot.x, robot.y, box))
+    {
+      const double push = poses_[model.body].yaw + model.local.yaw + M_PI;
+      return std::array<double, 2>{std::cos(push), std::sin(push)};
+    }
+    const auto [tx, ty] = detourAround(poses_[model.body], local_boxes_[model.body], robot, box.cx, box.cy);
+    dx = tx - robot.x;
+    dy = ty - robot.y;
+  }
+  const double length = std::hypot(dx, dy);
+  if (length < 1e-9)
+    return std::array<double, 2>{1.0, 0.0};
+  return std::array<double, 2>{dx / length, dy / length};
 }
 
 double KnowledgeGoal::distanceGoal(const ompl::base::State* state) const

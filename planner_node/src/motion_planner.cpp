@@ -1,5 +1,7 @@
 #include "ontological_planner/motion_planner.h"
 
+#include "ontological_planner/knowledge_control_sampler.h"
+
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/control/PathControl.h>
@@ -80,6 +82,12 @@ PlanResult MotionPlanner::plan(const PlanRequest& request)
     result.message = "time_limit must be a positive number of seconds, got " + std::to_string(request.time_limit);
     return result;
   }
+  if (!(request.parameters.heading_bias >= 0.0 && request.parameters.heading_bias <= 1.0))
+  {
+    result.message =
+        "heading_bias must be a probability in [0, 1], got " + std::to_string(request.parameters.heading_bias);
+    return result;
+  }
   try
   {
     seedOmpl(request.seed);
@@ -87,7 +95,16 @@ PlanResult MotionPlanner::plan(const PlanRequest& request)
     auto& ss = setup.simpleSetup();
     const auto& si = setup.spaceInformation();
     ss.setStartState(setup.initialState());
-    ss.setGoal(std::make_shared<KnowledgeGoal>(si, setup, request.seed));
+    const auto goal = std::make_shared<KnowledgeGoal>(si, setup, request.seed);
+    ss.setGoal(goal);
+    if (setup.instantiator())
+    {
+      const KnowledgeGoal* guidance = goal.get();  // owned by the problem definition, which outlives the planner
+      const double speed = setup.knowledge().task.max_speed, bias = request.parameters.heading_bias;
+      si->getControlSpace()->setControlSamplerAllocator([guidance, speed, bias](const ompl::control::ControlSpace* cs) {
+        return std::make_shared<KnowledgeControlSampler>(cs, *guidance, speed, bias);
+      });
+    }
     ss.setPlanner(createPlanner(request.planner, si, request.parameters));
     // Algorithm 1 returns the first path to the goal: an infinite cost threshold stops SST there too
     auto objective = std::make_shared<ompl::base::PathLengthOptimizationObjective>(si);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 namespace ontological_planner::core
 {
@@ -70,6 +71,33 @@ bool pointInBox(double x, double y, const PlanarBox& box)
   double lx, ly;
   localPoint(box, x, y, lx, ly);
   return std::abs(lx) <= box.hx && std::abs(ly) <= box.hy;
+}
+
+bool segmentCrossesBox(double x0, double y0, double x1, double y1, const PlanarBox& box)
+{
+  double ax, ay, bx, by;
+  localPoint(box, x0, y0, ax, ay);
+  localPoint(box, x1, y1, bx, by);
+  // clip the segment a + t (b - a), t in [0, 1], to the slabs of the box shrunk by the tolerance
+  double enter = 0.0, leave = 1.0;
+  for (const auto& [from, delta, half] : {std::tuple{ax, bx - ax, box.hx}, std::tuple{ay, by - ay, box.hy}})
+  {
+    const double h = half - kTolerance;
+    if (std::abs(delta) < kTolerance)
+    {
+      if (std::abs(from) >= h)
+        return false;
+      continue;
+    }
+    double t0 = (-h - from) / delta, t1 = (h - from) / delta;
+    if (t0 > t1)
+      std::swap(t0, t1);
+    enter = std::max(enter, t0);
+    leave = std::min(leave, t1);
+    if (enter >= leave)
+      return false;
+  }
+  return true;
 }
 
 double circlePenetration(const PlanarBox& box, double cx, double cy, double r)

@@ -72,6 +72,7 @@ PlannerServices::PlannerServices(ros::NodeHandle& nh) : nh_(nh)
   nh.param<std::string>("reasoner", reasoner, "/reasoner");
   nh.param("reasoner_wait", wait, wait);
   nh.param("goal_bias", parameters_.goal_bias, parameters_.goal_bias);
+  nh.param("heading_bias", parameters_.heading_bias, parameters_.heading_bias);
   nh.param("propagation_step", parameters_.propagation_step, parameters_.propagation_step);
   int min_steps = static_cast<int>(parameters_.min_control_steps);
   int max_steps = static_cast<int>(parameters_.max_control_steps);

@@ -1,5 +1,5 @@
 // One planning run, in process (ROS-free): the unit of work of scripts/benchmark_suite.
-//   plan_once SCENE_YAML PLANNER knowledge|baseline SEED TIME_LIMIT
+//   plan_once SCENE_YAML PLANNER knowledge|baseline SEED TIME_LIMIT [HEADING_BIAS]
 // Prints one JSON object with the run's figures; exit 0 whether solved or not, 2 on bad arguments.
 #include "ontological_planner/motion_planner.h"
 #include "ontological_planner/prolog_reasoner.h"
@@ -28,9 +28,9 @@ std::string jsonString(const std::string& text)
 
 int main(int argc, char** argv)
 {
-  if (argc != 6)
+  if (argc != 6 && argc != 7)
   {
-    std::fprintf(stderr, "usage: plan_once SCENE_YAML PLANNER knowledge|baseline SEED TIME_LIMIT\n");
+    std::fprintf(stderr, "usage: plan_once SCENE_YAML PLANNER knowledge|baseline SEED TIME_LIMIT [HEADING_BIAS]\n");
     return 2;
   }
   const std::string mode = argv[3];
@@ -49,6 +49,8 @@ int main(int argc, char** argv)
     request.use_knowledge = mode == "knowledge";
     request.seed = static_cast<unsigned int>(std::stoul(argv[4]));
     request.time_limit = std::stod(argv[5]);
+    if (argc == 7)
+      request.parameters.heading_bias = std::stod(argv[6]);
     MotionPlanner planner(scene, reasoner);
     const PlanResult r = planner.plan(request);
     std::printf(

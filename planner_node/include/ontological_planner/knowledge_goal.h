@@ -6,6 +6,7 @@
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <array>
 #include <mutex>
 
 namespace ontological_planner::core
@@ -59,12 +60,27 @@ public:
    * a valid region) at poses.
    */
   bool pushObstructed(const std::vector<Pose2D>& poses, const InstantiatedKnowledge& kappa, size_t region) const;
+  /**
+   * \brief The unit direction in the plane the guidance leads the robot in this state: while a constrained
+   * body occupies the goal, towards the centre of the push region, and once the robot is inside it, along
+   * the push (the inverse of the region's face normal); otherwise towards the goal. A push region behind
+   * its body is reached round the nearer corner of the body's footprint (see detourAround). None in the
+   * baseline.
+   */
+  std::optional<std::array<double, 2>> heading(const ompl::base::State* state) const;
 
   /** \brief Margin (m) beyond the push that clears the goal that the pushed body needs free. */
   static constexpr double kPushClearance = 0.05;
 
 private:
   double robotDistanceToGoal(const std::vector<Pose2D>& poses) const;
+  /**
+   * Where the robot should head for (target_x, target_y): the target itself when the straight way misses the
+   * footprint of body, else the corner of that footprint inflated by robot_clearance_ that the robot sees
+   * past the footprint and that makes the way round the shortest.
+   */
+  std::array<double, 2> detourAround(const Pose2D& body, const PlanarBox& footprint, const Pose2D& robot,
+                                     double target_x, double target_y) const;
   struct PushChoice
   {
     size_t region;
@@ -80,6 +96,7 @@ private:
   const AbstractKnowledge& knowledge_;
   unsigned int robot_x_;
   std::vector<PlanarBox> local_boxes_;
+  double robot_clearance_;      ///< m, the robot's half-diagonal: how far a detour keeps its centre from a footprint
   double obstruction_penalty_;  ///< twice the scene's diagonal: worse than any unobstructed push
   mutable std::vector<Pose2D> poses_;
   mutable ompl::RNG rng_;

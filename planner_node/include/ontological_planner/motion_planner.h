@@ -14,6 +14,7 @@ namespace ontological_planner::core
 struct PlannerParameters
 {
   double goal_bias{0.05};             ///< probability of expanding towards the goal (all five planners)
+  double heading_bias{0.6};           ///< with knowledge: probability that a control follows the guidance
   double propagation_step{0.05};      ///< s per propagation step
   unsigned int min_control_steps{1};  ///< shortest control duration, in propagation steps
   unsigned int max_control_steps{20}; ///< longest control duration, in propagation steps

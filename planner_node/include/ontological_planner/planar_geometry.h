@@ -26,6 +26,9 @@ bool boxCircleOverlap(const PlanarBox& box, double cx, double cy, double r);
 /** \brief True when (x, y) lies in the box (boundary included). */
 bool pointInBox(double x, double y, const PlanarBox& box);
 
+/** \brief True when the segment from (x0, y0) to (x1, y1) passes through the interior of the box. */
+bool segmentCrossesBox(double x0, double y0, double x1, double y1, const PlanarBox& box);
+
 /** \brief How far the box reaches into the disc: r minus the distance from the centre to the box (<= 0 when apart). */
 double circlePenetration(const PlanarBox& box, double cx, double cy, double r);
 

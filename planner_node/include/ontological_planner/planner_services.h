@@ -21,8 +21,8 @@ namespace ontological_planner
  * the bodies as replayed) and a real-time replay of the solution with a TF frame per body.
  *
  * Parameters (private): ~scenes_dir, ~default_scene (paper_room), ~reasoner (/reasoner),
- * ~reasoner_wait (20 s), ~frame_id (map), ~replay (true), ~goal_bias (0.05), ~propagation_step (0.05 s),
- * ~min_control_steps (1), ~max_control_steps (20), ~projection_cell (0.25 m).
+ * ~reasoner_wait (20 s), ~frame_id (map), ~replay (true), ~goal_bias (0.05), ~heading_bias (0.6),
+ * ~propagation_step (0.05 s), ~min_control_steps (1), ~max_control_steps (20), ~projection_cell (0.25 m).
  */
 class PlannerServices
 {

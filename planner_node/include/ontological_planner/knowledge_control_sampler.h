@@ -1,0 +1,42 @@
+#ifndef ONTOLOGICAL_PLANNER_KNOWLEDGE_CONTROL_SAMPLER_H
+#define ONTOLOGICAL_PLANNER_KNOWLEDGE_CONTROL_SAMPLER_H
+
+#include "ontological_planner/knowledge_goal.h"
+
+#include <ompl/control/ControlSampler.h>
+
+namespace ontological_planner::core
+{
+/**
+ * \brief The control channel of the knowledge bias (section II-C): from a state, with probability
+ * heading_bias the robot's planar velocity follows KnowledgeGoal::heading (to the push region of the
+ * body occupying the goal, along the push, then to the goal), spread by up to kSpread and at
+ * kMinSpeedFraction to 1 of the robot's speed; otherwise, and whenever no state is given, it is drawn
+ * uniformly from the control bounds as in the baseline. All five planners draw their controls from it
+ * (KPIECE1 and PDST directly, RRT, SST and EST through their directed sampler).
+ */
+class KnowledgeControlSampler : public ompl::control::ControlSampler
+{
+public:
+  KnowledgeControlSampler(const ompl::control::ControlSpace* space, const KnowledgeGoal& goal, double max_speed,
+                          double heading_bias);
+
+  void sample(ompl::control::Control* control) override;
+  void sample(ompl::control::Control* control, const ompl::base::State* state) override;
+  void sampleNext(ompl::control::Control* control, const ompl::control::Control* previous) override;
+  void sampleNext(ompl::control::Control* control, const ompl::control::Control* previous,
+                  const ompl::base::State* state) override;
+
+  static constexpr double kSpread = 0.35;           ///< rad, largest deviation from the heading
+  static constexpr double kMinSpeedFraction = 0.5;  ///< slowest guided speed, as a fraction of the robot's
+
+private:
+  ompl::control::ControlSamplerPtr uniform_;
+  const KnowledgeGoal& goal_;
+  double max_speed_;
+  double heading_bias_;
+};
+
+}  // namespace ontological_planner::core
+
+#endif

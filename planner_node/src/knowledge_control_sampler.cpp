@@ -1,0 +1,56 @@
+#include "ontological_planner/knowledge_control_sampler.h"
+
+#include <ompl/control/spaces/RealVectorControlSpace.h>
+
+#include <cmath>
+
+namespace ontological_planner::core
+{
+KnowledgeControlSampler::KnowledgeControlSampler(const ompl::control::ControlSpace* space, const KnowledgeGoal& goal,
+                                                 double max_speed, double heading_bias)
+  : ompl::control::ControlSampler(space)
+  , uniform_(space->allocDefaultControlSampler())
+  , goal_(goal)
+  , max_speed_(max_speed)
+  , heading_bias_(heading_bias)
+{
+}
+
+void KnowledgeControlSampler::sample(ompl::control::Control* control)
+{
+  uniform_->sample(control);
+}
+
+void KnowledgeControlSampler::sample(ompl::control::Control* control, const ompl::base::State* state)
+{
+  if (!(rng_.uniform01() < heading_bias_))
+  {
+    uniform_->sample(control);
+    return;
+  }
+  const auto heading = goal_.heading(state);
+  if (!heading)
+  {
+    uniform_->sample(control);
+    return;
+  }
+  const double turn = rng_.uniformReal(-kSpread, kSpread);
+  const double speed = max_speed_ * rng_.uniformReal(kMinSpeedFraction, 1.0);
+  const double c = std::cos(turn), s = std::sin(turn);
+  double* u = control->as<ompl::control::RealVectorControlSpace::ControlType>()->values;
+  u[0] = speed * (c * (*heading)[0] - s * (*heading)[1]);
+  u[1] = speed * (s * (*heading)[0] + c * (*heading)[1]);
+}
+
+void KnowledgeControlSampler::sampleNext(ompl::control::Control* control, const ompl::control::Control*)
+{
+  sample(control);
+}
+
+void KnowledgeControlSampler::sampleNext(ompl::control::Control* control, const ompl::control::Control*,
+                                         const ompl::base::State* state)
+{
+  sample(control, state);
+}
+
+}  // namespace ontological_planner::core
