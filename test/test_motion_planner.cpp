@@ -101,6 +101,25 @@ TEST_F(GoalFixture, WithKnowledgeTheProjectionSeesTheCarBeingPushed)
   EXPECT_EQ(plain.stateSpace().getDefaultProjection()->getDimension(), 2u);
 }
 
+TEST_F(GoalFixture, SampledTargetsAreValidAndWithinTheExtent)
+{
+  // EST draws its targets from the valid state sampler: a sample with the forbidden-contact flag set
+  // would be refused every time, and EST would grow only on goal samples
+  const auto& si = setup.spaceInformation();
+  si->setup();
+  const auto sampler = si->allocValidStateSampler();
+  ompl::base::ScopedState<> a(si->getStateSpace()), b(si->getStateSpace());
+  const auto start = setup.initialState();
+  for (int i = 0; i < 50; ++i)
+  {
+    ASSERT_TRUE(sampler->sample(a.get()));
+    ASSERT_TRUE(sampler->sampleNear(b.get(), start.get(), 0.5));
+    EXPECT_LE(si->distance(a.get(), b.get()), si->getMaximumExtent());
+  }
+  // the extent is that of the distance (planar positions), not of velocities or time
+  EXPECT_LT(si->getMaximumExtent(), 100.0);
+}
+
 TEST(CorridorGoal, ThePushThatJamsTheCarAgainstTheWallIsAvoided)
 {
   const Scene corridor = loadScene(kSource + "/scenes/corridor/scene.yaml");

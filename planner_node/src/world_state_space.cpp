@@ -62,6 +62,36 @@ private:
   double cos_, sin_;
   double cell_;
 };
+/** Uniform samples of the real-vector bounds with the forbidden-contact flag clear. */
+class WorldStateSampler : public ompl::base::RealVectorStateSampler
+{
+public:
+  WorldStateSampler(const ompl::base::StateSpace* space, unsigned int flag)
+    : ompl::base::RealVectorStateSampler(space), flag_(flag)
+  {
+  }
+
+  void sampleUniform(ompl::base::State* state) override
+  {
+    ompl::base::RealVectorStateSampler::sampleUniform(state);
+    stateValues(state)[flag_] = 0.0;
+  }
+
+  void sampleUniformNear(ompl::base::State* state, const ompl::base::State* near, double distance) override
+  {
+    ompl::base::RealVectorStateSampler::sampleUniformNear(state, near, distance);
+    stateValues(state)[flag_] = 0.0;
+  }
+
+  void sampleGaussian(ompl::base::State* state, const ompl::base::State* mean, double stdDev) override
+  {
+    ompl::base::RealVectorStateSampler::sampleGaussian(state, mean, stdDev);
+    stateValues(state)[flag_] = 0.0;
+  }
+
+private:
+  unsigned int flag_;
+};
 }  // namespace
 
 WorldStateSpace::WorldStateSpace(const PhysicsWorld& physics, const Scene& scene, double max_speed,
@@ -123,6 +153,22 @@ double WorldStateSpace::distance(const ompl::base::State* a, const ompl::base::S
     sum += dx * dx + dy * dy;
   }
   return std::sqrt(sum);
+}
+
+double WorldStateSpace::getMaximumExtent() const
+{
+  double sum = 0.0;
+  for (const unsigned int x : planar_)
+  {
+    const double dx = bounds_.high[x] - bounds_.low[x], dy = bounds_.high[x + 1] - bounds_.low[x + 1];
+    sum += dx * dx + dy * dy;
+  }
+  return std::sqrt(sum);
+}
+
+ompl::base::StateSamplerPtr WorldStateSpace::allocDefaultStateSampler() const
+{
+  return std::make_shared<WorldStateSampler>(this, flag_);
 }
 
 void WorldStateSpace::registerProjections()

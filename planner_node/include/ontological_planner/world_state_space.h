@@ -25,8 +25,9 @@ inline double* stateValues(ompl::base::State* state)
  * \brief OMPL state space of world states q_t = {s_0..s_n, t}: the PhysicsWorld state vector followed by
  * one flag set when the propagation that produced the state made a forbidden contact.
  *
- * Distance counts only planar positions (robot and movable bodies). The default projection (KPIECE1, PDST,
- * EST) is the robot's (x, y), plus, when a body to push is given (knowledge names the constrained body on the
+ * Distance counts only planar positions (robot and movable bodies), and so does the maximum extent. Samples
+ * (the targets RRT, SST and EST grow towards) have the flag clear: a target is not the result of a contact.
+ * The default projection (KPIECE1, PDST, EST) is the robot's (x, y), plus, when a body to push is given (knowledge names the constrained body on the
  * goal), that body's displacement along its initial heading.
  */
 class WorldStateSpace : public ompl::base::RealVectorStateSpace
@@ -36,6 +37,8 @@ public:
                   std::optional<size_t> body_to_push = std::nullopt);
 
   double distance(const ompl::base::State* a, const ompl::base::State* b) const override;
+  double getMaximumExtent() const override;
+  ompl::base::StateSamplerPtr allocDefaultStateSampler() const override;
   void registerProjections() override;
 
   /** \brief Index of the forbidden-contact flag. */
