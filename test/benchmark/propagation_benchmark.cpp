@@ -8,9 +8,11 @@
 #include <ompl/util/RandomNumbers.h>
 #include <ros/package.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 using namespace ontological_planner::core;
 using Clock = std::chrono::steady_clock;
@@ -23,7 +25,15 @@ public:
   bool allowed(size_t, const PhysicsWorld&) const override { return true; }
 };
 
+constexpr int kRounds = 5;
+
 double seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
+
+double median(std::vector<double> values)
+{
+  std::nth_element(values.begin(), values.begin() + static_cast<long>(values.size() / 2), values.end());
+  return values[values.size() / 2];
+}
 }  // namespace
 
 int main(int argc, char** argv)
@@ -64,26 +74,39 @@ int main(int argc, char** argv)
 
   const AllowEverything allow;
   PhysicsWorld& physics = setup.physics();
-  auto t0 = Clock::now();
-  for (int i = 0; i < propagations; ++i)
+  const auto rawPass = [&] {
+    const auto t0 = Clock::now();
+    for (int i = 0; i < propagations; ++i)
+    {
+      physics.writeState(states[i]->as<ompl::base::RealVectorStateSpace::StateType>()->values);
+      for (int s = 0; s < steps_per_propagation; ++s)
+        physics.step(controls[i][0], controls[i][1], allow);
+    }
+    return seconds(t0);
+  };
+  const auto knowledgePass = [&] {
+    const auto t0 = Clock::now();
+    for (int i = 0; i < propagations; ++i)
+    {
+      u[0] = controls[i][0];
+      u[1] = controls[i][1];
+      setup.propagator().propagate(states[i].get(), control, duration, next.get());
+    }
+    return seconds(t0);
+  };
+  // the two passes alternate, and each figure is the median of its rounds: a VM's noise moves single passes
+  // by up to a quarter
+  std::vector<double> raw_rounds, knowledge_rounds;
+  for (int round = 0; round < kRounds; ++round)
   {
-    physics.writeState(states[i]->as<ompl::base::RealVectorStateSpace::StateType>()->values);
-    for (int s = 0; s < steps_per_propagation; ++s)
-      physics.step(controls[i][0], controls[i][1], allow);
+    raw_rounds.push_back(rawPass());
+    knowledge_rounds.push_back(knowledgePass());
   }
-  const double raw = seconds(t0);
-
-  t0 = Clock::now();
-  for (int i = 0; i < propagations; ++i)
-  {
-    u[0] = controls[i][0];
-    u[1] = controls[i][1];
-    setup.propagator().propagate(states[i].get(), control, duration, next.get());
-  }
-  const double with_knowledge = seconds(t0);
+  const double raw = median(raw_rounds);
+  const double with_knowledge = median(knowledge_rounds);
 
   std::vector<Pose2D> poses;
-  t0 = Clock::now();
+  const auto t0 = Clock::now();
   for (int i = 0; i < propagations; ++i)
   {
     physics.poses(states[i]->as<ompl::base::RealVectorStateSpace::StateType>()->values, poses);
@@ -94,7 +117,8 @@ int main(int argc, char** argv)
 
   const double total_steps = static_cast<double>(propagations) * steps_per_propagation;
   const auto& stats = setup.instantiator()->statistics();
-  std::printf("propagations %d x %d ODE steps (paper_room)\n", propagations, steps_per_propagation);
+  std::printf("propagations %d x %d ODE steps (paper_room), median of %d rounds\n", propagations,
+              steps_per_propagation, kRounds);
   std::printf("raw ODE collide+step+clear      %.2f us/step\n", 1e6 * raw / total_steps);
   std::printf("knowledge-aware propagation     %.2f us/step  (%.2fx raw)\n", 1e6 * with_knowledge / total_steps,
               with_knowledge / raw);
