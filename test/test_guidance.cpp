@@ -111,33 +111,6 @@ TEST(Heading, GoesRoundTheCarToReachTheRegionBehindIt)
   EXPECT_LT(past[1], 0.0);
 }
 
-TEST(Heading, GoesRoundABodyItMayNotPushOnTheWay)
-{
-  const Scene clutter = loadScene(kSource + "/scenes/clutter_4/scene.yaml");
-  Guidance g(clutter);
-  const auto start = g.setup.initialState();
-  const auto straight = *g.goal.heading(start.get());
-  // a cart (constrained, touched from outside its regions) put half-way along the straight way
-  auto blocked = g.setup.initialState();
-  const auto cart = bodyIndex(clutter, "cart_1");
-  const auto c = static_cast<unsigned int>(g.setup.stateSpace().positionIndex(cart));
-  const double mid_x = -2.2 + 1.5 * straight[0], mid_y = -1.2 + 1.5 * straight[1];
-  blocked[c] = mid_x;
-  blocked[c + 1] = mid_y;
-  const PlanarBox footprint = toWorld({mid_x, mid_y, 0.0}, clutter.bodies[cart].footprint());
-  ASSERT_TRUE(segmentCrossesBox(-2.2, -1.2, -2.2 + 3.0 * straight[0], -1.2 + 3.0 * straight[1], footprint));
-  const auto round = *g.goal.heading(blocked.get());
-  EXPECT_FALSE(segmentCrossesBox(-2.2, -1.2, -2.2 + 3.0 * round[0], -1.2 + 3.0 * round[1], footprint));
-
-  // a free crate there is pushed aside instead: the heading stays straight
-  auto crate_on_the_way = g.setup.initialState();
-  const auto k = static_cast<unsigned int>(g.setup.stateSpace().positionIndex(bodyIndex(clutter, "crate_2")));
-  crate_on_the_way[k] = mid_x;
-  crate_on_the_way[k + 1] = mid_y;
-  const auto through = *g.goal.heading(crate_on_the_way.get());
-  EXPECT_NEAR(angleBetween(through[0], through[1], straight[0], straight[1]), 0.0, 1e-9);
-}
-
 TEST(Heading, NoneInTheBaseline)
 {
   Guidance g(paperRoom(), false);

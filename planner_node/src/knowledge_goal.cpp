@@ -1,7 +1,6 @@
 #include "ontological_planner/knowledge_goal.h"
 
 #include <cmath>
-#include <tuple>
 
 namespace ontological_planner::core
 {
@@ -156,26 +155,6 @@ std::array<double, 2> KnowledgeGoal::detourAround(const Pose2D& body, const Plan
   return best;
 }
 
-std::optional<size_t> KnowledgeGoal::nearestBlocker(const InstantiatedKnowledge& kappa, const Pose2D& robot,
-                                                   double target_x, double target_y) const
-{
-  std::optional<size_t> nearest;
-  double nearest_distance = std::numeric_limits<double>::infinity();
-  for (size_t b = 0; b < poses_.size(); ++b)
-  {
-    if (b == knowledge_.robot || effectiveClass(knowledge_, kappa, b) == BodyClass::Free)
-      continue;
-    const double distance = std::hypot(poses_[b].x - robot.x, poses_[b].y - robot.y);
-    if (distance < nearest_distance &&
-        segmentCrossesBox(robot.x, robot.y, target_x, target_y, toWorld(poses_[b], local_boxes_[b])))
-    {
-      nearest = b;
-      nearest_distance = distance;
-    }
-  }
-  return nearest;
-}
-
 std::optional<std::array<double, 2>> KnowledgeGoal::heading(const ompl::base::State* state) const
 {
   const auto kappa = setup_.propagator().knowledgeOf(state);
@@ -183,7 +162,7 @@ std::optional<std::array<double, 2>> KnowledgeGoal::heading(const ompl::base::St
     return std::nullopt;
   setup_.physics().poses(stateValues(state), poses_);
   const Pose2D& robot = poses_[knowledge_.robot];
-  double tx = scene_.goal_x, ty = scene_.goal_y;
+  double dx = scene_.goal_x - robot.x, dy = scene_.goal_y - robot.y;
   if (const auto choice = constrainedGoalOccupant(knowledge_, *kappa) ? choosePush(*kappa) : std::nullopt)
   {
     const RegionModel& model = knowledge_.regions[choice->region];
@@ -193,12 +172,11 @@ std::optional<std::array<double, 2>> KnowledgeGoal::heading(const ompl::base::St
       const double push = poses_[model.body].yaw + model.local.yaw + M_PI;
       return std::array<double, 2>{std::cos(push), std::sin(push)};
     }
-    tx = box.cx;
-    ty = box.cy;
+    const auto [tx, ty] = detourAround(poses_[model.body], local_boxes_[model.body], robot, box.cx, box.cy);
+    dx = tx - robot.x;
+    dy = ty - robot.y;
   }
-  if (const auto blocker = nearestBlocker(*kappa, robot, tx, ty))
-    std::tie(tx, ty) = detourAround(poses_[*blocker], local_boxes_[*blocker], robot, tx, ty);
-  const double dx = tx - robot.x, dy = ty - robot.y, length = std::hypot(dx, dy);
+  const double length = std::hypot(dx, dy);
   if (length < 1e-9)
     return std::array<double, 2>{1.0, 0.0};
   return std::array<double, 2>{dx / length, dy / length};

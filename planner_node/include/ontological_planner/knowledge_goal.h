@@ -63,10 +63,9 @@ public:
   /**
    * \brief The unit direction in the plane the guidance leads the robot in this state: while a constrained
    * body occupies the goal, towards the centre of the push region, and once the robot is inside it, along
-   * the push (the inverse of the region's face normal); otherwise towards the goal. When the straight way
-   * runs through a body the robot may not push (fixed, or constrained: the occupier itself when its region
-   * lies behind it), the nearest such body is passed round a corner of its footprint (see detourAround).
-   * None in the baseline.
+   * the push (the inverse of the region's face normal); otherwise towards the goal. A push region behind
+   * its body is reached round the nearer corner of the body's footprint (see detourAround). None in the
+   * baseline.
    */
   std::optional<std::array<double, 2>> heading(const ompl::base::State* state) const;
 
@@ -80,10 +79,6 @@ private:
    * footprint of body, else the corner of that footprint inflated by robot_clearance_ that the robot sees
    * past the footprint and that makes the way round the shortest.
    */
-  /** Of the bodies the robot may not push (not free under kappa), the nearest whose footprint the straight
-   *  way to the target crosses, at poses_. */
-  std::optional<size_t> nearestBlocker(const InstantiatedKnowledge& kappa, const Pose2D& robot, double target_x,
-                                       double target_y) const;
   std::array<double, 2> detourAround(const Pose2D& body, const PlanarBox& footprint, const Pose2D& robot,
                                      double target_x, double target_y) const;
   struct PushChoice
