@@ -171,6 +171,7 @@ TEST_P(PaperExperiment, SolvesNineOfTenSeedsWithKnowledge)
       const auto& car = last[bodyIndex(paperRoom(), "car")];
       EXPECT_GT(std::abs(car.x - 1.2), 0.85 - 1e-6) << "seed " << seed << ": the car is still on the goal";
       EXPECT_GT(result.knowledge.reasoner_queries, 0u);
+      EXPECT_GT(result.knowledge.seconds, 0.0);
     }
   }
   EXPECT_GE(solved, 9);
@@ -187,6 +188,7 @@ TEST(MotionPlanner, BaselineRunsAndAsksNoReasoner)
   const auto result = planner.plan(request);
   EXPECT_TRUE(result.success) << result.message;
   EXPECT_EQ(result.knowledge.reasoner_queries, 0u);
+  EXPECT_EQ(result.knowledge.seconds, 0.0);
   EXPECT_GT(result.tree_states, 0u);
 }
 

@@ -1,5 +1,7 @@
 #include "ontological_planner/knowledge_instantiator.h"
 
+#include <chrono>
+
 namespace ontological_planner::core
 {
 KnowledgeInstantiator::KnowledgeInstantiator(Reasoner& reasoner, const Scene& scene, const AbstractKnowledge& knowledge,
@@ -32,8 +34,26 @@ std::string KnowledgeInstantiator::situation(const std::vector<Pose2D>& poses) c
   return key;
 }
 
+namespace
+{
+/** Adds the lifetime of the scope to a counter of seconds. */
+class ScopeTimer
+{
+public:
+  explicit ScopeTimer(double& seconds) : seconds_(seconds), start_(std::chrono::steady_clock::now()) {}
+  ~ScopeTimer() { seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+  ScopeTimer(const ScopeTimer&) = delete;
+  ScopeTimer& operator=(const ScopeTimer&) = delete;
+
+private:
+  double& seconds_;
+  std::chrono::steady_clock::time_point start_;
+};
+}  // namespace
+
 std::shared_ptr<const InstantiatedKnowledge> KnowledgeInstantiator::instantiate(const std::vector<Pose2D>& poses)
 {
+  const ScopeTimer timer(statistics_.seconds);
   ++statistics_.instantiations;
   const std::string key = situation(poses);
   const auto hit = cache_.find(key);

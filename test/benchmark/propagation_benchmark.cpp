@@ -1,10 +1,12 @@
 // Benchmark (prints numbers, asserts nothing): cost per ODE step of the knowledge-aware propagation versus
-// plain ODE collide + step + clear on the same world, and the share of it spent computing kappa.
+// plain ODE collide + step + clear on the same world, the share of it spent computing kappa, and kappa's
+// share of the planning time of real runs (every planner, with knowledge, on paper_room and clutter_8).
 //   rosrun ontological_planner propagation_benchmark [propagations]
-#include "ontological_planner/planning_setup.h"
+#include "ontological_planner/motion_planner.h"
 #include "ontological_planner/prolog_reasoner.h"
 
 #include <ompl/control/spaces/RealVectorControlSpace.h>
+#include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 #include <ros/package.h>
 
@@ -26,6 +28,7 @@ public:
 };
 
 constexpr int kRounds = 5;
+constexpr unsigned int kPlanningSeeds = 5;
 
 double seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
 
@@ -38,6 +41,7 @@ double median(std::vector<double> values)
 
 int main(int argc, char** argv)
 {
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   const int propagations = argc > 1 ? std::max(100, std::atoi(argv[1])) : 20000;
   const std::string package = ros::package::getPath("ontological_planner");
   PrologReasoner reasoner(package + "/reasoner", {package + "/owl/manipulation.owl"});
@@ -125,5 +129,26 @@ int main(int argc, char** argv)
   std::printf("kappa share of propagation      %.1f %%\n", 100.0 * kappa / with_knowledge);
   std::printf("reasoner queries %zu, cache hits %zu (%.2f %% hit rate)\n", stats.reasoner_queries, stats.cache_hits,
               100.0 * static_cast<double>(stats.cache_hits) / static_cast<double>(stats.instantiations));
+
+  for (const auto& planner : plannerNames())
+  {
+    double planning = 0.0, instantiating = 0.0;
+    for (const char* name : {"paper_room", "clutter_8"})
+    {
+      const Scene planned = loadScene(package + "/scenes/" + name + "/scene.yaml");
+      MotionPlanner motion_planner(planned, reasoner);
+      for (unsigned int seed = 1; seed <= kPlanningSeeds; ++seed)
+      {
+        PlanRequest request;
+        request.planner = planner;
+        request.seed = seed;
+        const PlanResult result = motion_planner.plan(request);
+        planning += result.planning_time;
+        instantiating += result.knowledge.seconds;
+      }
+    }
+    std::printf("kappa share of planning time    %-8s %.1f %%  (%u seeds x 2 scenes, %.2f s planning)\n",
+                planner.c_str(), 100.0 * instantiating / planning, kPlanningSeeds, planning);
+  }
   return 0;
 }

@@ -29,13 +29,14 @@ public:
     Verify
   };
 
-  /** \brief Counters of the reasoner traffic. */
+  /** \brief Counters of the reasoner traffic, and the time it took. */
   struct Statistics
   {
     size_t instantiations{0};
     size_t reasoner_queries{0};
     size_t cache_hits{0};
     size_t mismatches{0};
+    double seconds{0.0};  ///< wall time spent in instantiate (situation, cache, reasoner)
   };
 
   KnowledgeInstantiator(Reasoner& reasoner, const Scene& scene, const AbstractKnowledge& knowledge, Mode mode);
