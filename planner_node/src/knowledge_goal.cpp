@@ -130,6 +130,7 @@ std::array<double, 2> KnowledgeGoal::detourAround(const Pose2D& body, const Plan
   PlanarBox inflated = obstacle;
   inflated.hx += robot_clearance_;
   inflated.hy += robot_clearance_;
+  const double c = std::cos(inflated.yaw), s = std::sin(inflated.yaw);
   std::array<double, 2> best{target_x, target_y};
   double best_length = std::numeric_limits<double>::infinity();
   for (const bool visible_only : {true, false})
@@ -137,7 +138,6 @@ std::array<double, 2> KnowledgeGoal::detourAround(const Pose2D& body, const Plan
     for (const double sx : {-1.0, 1.0})
       for (const double sy : {-1.0, 1.0})
       {
-        const double c = std::cos(inflated.yaw), s = std::sin(inflated.yaw);
         const double x = inflated.cx + c * sx * inflated.hx - s * sy * inflated.hy;
         const double y = inflated.cy + s * sx * inflated.hx + c * sy * inflated.hy;
         if (visible_only && segmentCrossesBox(robot.x, robot.y, x, y, obstacle))
