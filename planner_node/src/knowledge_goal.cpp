@@ -133,25 +133,18 @@ std::array<double, 2> KnowledgeGoal::detourAround(const Pose2D& body, const Plan
   const double c = std::cos(inflated.yaw), s = std::sin(inflated.yaw);
   std::array<double, 2> best{target_x, target_y};
   double best_length = std::numeric_limits<double>::infinity();
-  for (const bool visible_only : {true, false})
-  {
-    for (const double sx : {-1.0, 1.0})
-      for (const double sy : {-1.0, 1.0})
+  for (const double sx : {-1.0, 1.0})
+    for (const double sy : {-1.0, 1.0})
+    {
+      const double x = inflated.cx + c * sx * inflated.hx - s * sy * inflated.hy;
+      const double y = inflated.cy + s * sx * inflated.hx + c * sy * inflated.hy;
+      const double length = std::hypot(x - robot.x, y - robot.y) + std::hypot(target_x - x, target_y - y);
+      if (length < best_length && !segmentCrossesBox(robot.x, robot.y, x, y, obstacle))
       {
-        const double x = inflated.cx + c * sx * inflated.hx - s * sy * inflated.hy;
-        const double y = inflated.cy + s * sx * inflated.hx + c * sy * inflated.hy;
-        if (visible_only && segmentCrossesBox(robot.x, robot.y, x, y, obstacle))
-          continue;
-        const double length = std::hypot(x - robot.x, y - robot.y) + std::hypot(target_x - x, target_y - y);
-        if (length < best_length)
-        {
-          best_length = length;
-          best = {x, y};
-        }
+        best_length = length;
+        best = {x, y};
       }
-    if (std::isfinite(best_length))
-      break;
-  }
+    }
   return best;
 }
 
@@ -163,7 +156,7 @@ std::optional<std::array<double, 2>> KnowledgeGoal::heading(const ompl::base::St
   setup_.physics().poses(stateValues(state), poses_);
   const Pose2D& robot = poses_[knowledge_.robot];
   double dx = scene_.goal_x - robot.x, dy = scene_.goal_y - robot.y;
-  if (const auto choice = constrainedGoalOccupant(knowledge_, *kappa) ? choosePush(*kappa) : std::nullopt)
+  if (const auto choice = choosePush(*kappa))  // none unless a constrained body occupies the goal
   {
     const RegionModel& model = knowledge_.regions[choice->region];
     const PlanarBox box = toWorld(poses_[model.body], model.local);

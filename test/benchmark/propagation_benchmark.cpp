@@ -130,13 +130,14 @@ int main(int argc, char** argv)
   std::printf("reasoner queries %zu, cache hits %zu (%.2f %% hit rate)\n", stats.reasoner_queries, stats.cache_hits,
               100.0 * static_cast<double>(stats.cache_hits) / static_cast<double>(stats.instantiations));
 
+  const std::vector<Scene> planned{loadScene(package + "/scenes/paper_room/scene.yaml"),
+                                   loadScene(package + "/scenes/clutter_8/scene.yaml")};
   for (const auto& planner : plannerNames())
   {
     double planning = 0.0, instantiating = 0.0;
-    for (const char* name : {"paper_room", "clutter_8"})
+    for (const Scene& planned_scene : planned)
     {
-      const Scene planned = loadScene(package + "/scenes/" + name + "/scene.yaml");
-      MotionPlanner motion_planner(planned, reasoner);
+      MotionPlanner motion_planner(planned_scene, reasoner);
       for (unsigned int seed = 1; seed <= kPlanningSeeds; ++seed)
       {
         PlanRequest request;
@@ -147,8 +148,8 @@ int main(int argc, char** argv)
         instantiating += result.knowledge.seconds;
       }
     }
-    std::printf("kappa share of planning time    %-8s %.1f %%  (%u seeds x 2 scenes, %.2f s planning)\n",
-                planner.c_str(), 100.0 * instantiating / planning, kPlanningSeeds, planning);
+    std::printf("kappa share of planning time    %-8s %.1f %%  (%u seeds x %zu scenes, %.2f s planning)\n",
+                planner.c_str(), 100.0 * instantiating / planning, kPlanningSeeds, planned.size(), planning);
   }
   return 0;
 }

@@ -77,7 +77,7 @@ private:
   /**
    * Where the robot should head for (target_x, target_y): the target itself when the straight way misses the
    * footprint of body, else the corner of that footprint inflated by robot_clearance_ that the robot sees
-   * past the footprint and that makes the way round the shortest.
+   * past the footprint and that makes the way round the shortest (the target when it sees none).
    */
   std::array<double, 2> detourAround(const Pose2D& body, const PlanarBox& footprint, const Pose2D& robot,
                                      double target_x, double target_y) const;
