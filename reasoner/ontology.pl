@@ -29,7 +29,9 @@ manip_iri(Local, IRI) :-
 :- dynamic related_memo/3.     % related_memo(Name, Property, Others): memo of related/3
 
 %   K changes only when an OWL file is loaded, so what is read from it is
-%   remembered until the next load_ontology/1 or load_scene/1.
+%   remembered until the next load_ontology/1 or load_scene/1. Only what K
+%   names is remembered (individuals of the scene, classes and properties of
+%   the TBox), so queries about arbitrary names cannot grow the memos.
 forget_memos :-
     retractall(class_members(_, _)),
     retractall(value_memo(_, _, _)),
@@ -138,8 +140,18 @@ members_of_class(Class, Names) :-
     ;   manip_iri(Class, ClassIRI),
         findall(N, ( individual(N, IRI), rdfs_individual_of(IRI, ClassIRI) ), Found),
         sort(Found, Names),
-        assertz(class_members(Class, Names))
+        (   known_resource(ClassIRI)
+        ->  assertz(class_members(Class, Names))
+        ;   true
+        )
     ).
+
+known_resource(IRI) :-
+    once(( rdf(IRI, _, _) ; rdf(_, _, IRI) )).
+
+known_property(Property) :-
+    manip_iri(Property, P),
+    once(( rdf(P, _, _) ; rdf(_, P, _) )).
 
 %!  value(+Name, +Property, -Value) is semidet.
 %
@@ -156,7 +168,10 @@ value(Name, Property, Value) :-
         ->  Known = some(V)
         ;   Known = none
         ),
-        assertz(value_memo(Name, Property, Known))
+        (   individual(Name, _), known_property(Property)
+        ->  assertz(value_memo(Name, Property, Known))
+        ;   true
+        )
     ),
     Known = some(Value).
 value(Name, Property, Value) :-
@@ -194,7 +209,10 @@ related(Name, Property, Other) :-
     (   related_memo(Name, Property, Known)
     ->  true
     ;   findall(O, related_in_graph(Name, Property, O), Known),
-        assertz(related_memo(Name, Property, Known))
+        (   individual(Name, _), known_property(Property)
+        ->  assertz(related_memo(Name, Property, Known))
+        ;   true
+        )
     ),
     (   atom(Other)
     ->  memberchk(Other, Known)

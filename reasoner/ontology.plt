@@ -19,6 +19,28 @@ test(malformed_file_named, [error(syntax_error(owl(File, _))), cleanup(load_fixt
     atomic_list_concat([Dir, '/../owl/test/malformed/broken.owl'], Broken),
     load_ontology(Broken),
     sub_atom(File, _, _, 0, 'broken.owl').
+memo_count(Count) :-
+    aggregate_all(count, ontology:value_memo(_, _, _), V),
+    aggregate_all(count, ontology:related_memo(_, _, _), R),
+    aggregate_all(count, ontology:class_members(_, _), C),
+    Count is V + R + C.
+
+test(unknown_names_are_not_remembered, After == Before) :-
+    value(goal_area, regionRadius, _),
+    memo_count(Before),
+    forall(between(1, 2000, I),
+           (   format(atom(Name), "nobody_~d", [I]),
+               \+ value(Name, regionRadius, _),
+               \+ value(goal_area, Name, _),
+               \+ related(Name, hasElement, _),
+               \+ individual_of(_, Name)
+           )),
+    memo_count(After).
+test(known_names_are_remembered, [setup(load_fixture), true(After > Before)]) :-
+    memo_count(Before),
+    ignore(value(crate, mass, _)),
+    ignore(related(crate, hasElement, _)),
+    memo_count(After).
 test(scene_name, S == fixture_scene) :-
     scene_loaded(S).
 test(another_scene_replaces_remembered_answers, [cleanup(load_fixture)]) :-

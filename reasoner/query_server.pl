@@ -1,16 +1,18 @@
 :- module(query_server,
-          [ qs_configure/4,             % +TimeLimit, +IdleTimeout, +MaxOpen, +MaxSolutions
+          [ qs_option/2,                % ?Key, ?Value
+            qs_set_option/2,            % +Key, +Value
             qs_open/5,                  % +Id, +Mode, +Text, -Status, -Message
             qs_next/3,                  % +Id, -Status, -Solution
             qs_finish/1,                % +Id
             qs_reap/1,                  % -Reaped
             qs_open_count/1,            % -Count
-            qs_message/2                % +Exception, -Message
+            qs_message/2,               % +Exception, -Message
+            qs_stop/0
           ]).
-:- use_module(library(sandbox)).
 :- use_module(library(http/json)).
+:- use_module(library(time)).
+:- use_module(query_guard).
 :- use_module(reasoner_user, []).
-:- use_module(library(semweb/rdf_sandbox)).     % after rdf_db: declares it safe
 
 /** <module> json_prolog-compatible query server
 
@@ -21,13 +23,18 @@ engine, so that any number of incremental queries may be open at once.
 Unlike json_prolog:
 
   - a query is parsed and checked when it is opened: syntax errors and
-    unsafe goals are reported by qs_open/4 (`error(Message)`);
-  - every goal runs in module reasoner_user under library(sandbox): no
-    shell, halt, file or network I/O, and no change to the reasoner's
-    modules;
-  - each call (opening in `all` mode, each next solution in `incremental`
-    mode) runs under a time limit and in an engine with a bounded stack;
-  - queries idle for longer than the idle timeout are reaped by qs_reap/1.
+    goals outside the allow-list of module query_guard are reported by
+    qs_open/5 (`error`, Message); no client goal can change the world, the
+    ontology, this server's configuration or another client's query;
+  - every goal runs in module reasoner_user; each call (opening in `all`
+    mode, each next solution in `incremental` mode), the conversion of its
+    answer to JSON included, runs under a time limit that client goals
+    cannot catch;
+  - the engines' stacks share one memory bound: a quarter for the `all`
+    query being computed, the rest split evenly among the open incremental
+    queries;
+  - queries idle for longer than the idle timeout are reaped by qs_reap/1;
+  - messages are cut to a readable length.
 
 Solutions are JSON objects mapping each named variable (those not starting
 with `_`) to its value: numbers as JSON numbers (floats written so that they
@@ -35,53 +42,96 @@ read back identically), atoms and strings as JSON strings, lists as arrays,
 other terms as their quoted text, unbound variables as null.
 */
 
-:- dynamic config/4,                    % TimeLimit, IdleTimeout, MaxOpen, MaxSolutions
+:- dynamic option_value/2,              % Key, Value (set by qs_set_option/2)
            open_query/3,                % Id, State, LastUsed
-           safe_goal_cache/1.           % Goal (numbervar'ed), proven safe
+           running_engine/1,            % Engine computing a solution now
+           stopping/0.                  % qs_stop/0 was called
 
 :- meta_predicate timed(0).
 
-config(1.0, 60.0, 256, 100000).
-
-engine_stack_limit(268435456).
-
-%!  qs_configure(+TimeLimit, +IdleTimeout, +MaxOpen, +MaxSolutions) is det.
+%!  qs_stop is det.
 %
-%   Sets the per-call time limit (s), the idle timeout (s), the maximum
-%   number of open queries and of solutions of an `all` query.
+%   Stops the query running now, from another thread (the node's signal
+%   thread, on SIGINT/SIGTERM): it gets query_server_stop(shutdown), which
+%   client goals cannot catch, and every call started later gets it at once.
+%   Queries run in engines, and a signal to a thread does not reach the
+%   engine it runs, so the running engine is signalled itself.
+
+qs_stop :-
+    (   stopping -> true ; assertz(stopping) ),
+    forall(running_engine(Engine),
+           catch(thread_signal(Engine, throw(query_server_stop(shutdown))), _, true)).
+
+%   The configuration: each key with its default, its type and what it is.
+%   The ROS node passes a parameter ~Key for every key it is given.
+
+option_default(query_time_limit, 1.0, positive_number).     % s per call
+option_default(idle_timeout, 60.0, positive_number).        % s before an open query is reaped
+option_default(max_open_queries, 256, positive_integer).
+option_default(max_solutions, 100000, positive_integer).    % of an `all` query
+option_default(max_query_memory, 536870912, positive_integer). % bytes, all engines' stacks together
+option_default(max_query_length, 100000, positive_integer). % characters of a query's text
+
+min_engine_stack(1048576).
+max_message_length(1000).
+max_id_length(256).
+
+%!  qs_option(?Key, ?Value) is nondet.
 %
-%   @error type_error or domain_error for non-positive values.
+%   Value is the current value of configuration Key (see option_default/3
+%   for the keys and their defaults).
 
-qs_configure(TimeLimit, IdleTimeout, MaxOpen, MaxSolutions) :-
-    positive_number(TimeLimit),
-    positive_number(IdleTimeout),
-    must_be(positive_integer, MaxOpen),
-    must_be(positive_integer, MaxSolutions),
-    retractall(config(_, _, _, _)),
-    assertz(config(TimeLimit, IdleTimeout, MaxOpen, MaxSolutions)).
+qs_option(Key, Value) :-
+    option_default(Key, Default, _),
+    (   option_value(Key, Set) -> Value = Set ; Value = Default ).
 
-positive_number(X) :-
-    must_be(number, X),
-    (   X > 0 -> true ; domain_error(positive_number, X) ).
+%!  qs_set_option(+Key, +Value) is det.
+%
+%   Sets configuration Key to Value, a number or the text of one.
+%
+%   @error existence_error(query_server_option, Key) for an unknown key.
+%   @error type_error(Type, Value) for a value of the wrong type.
+
+qs_set_option(Key, Value0) :-
+    must_be(atom, Key),
+    (   option_default(Key, _, Type)
+    ->  true
+    ;   existence_error(query_server_option, Key)
+    ),
+    (   ( string(Value0) ; atom(Value0) ), catch(number_string(Value1, Value0), _, fail)
+    ->  true
+    ;   Value1 = Value0
+    ),
+    option_value_of_type(Type, Value1, Value),
+    retractall(option_value(Key, _)),
+    assertz(option_value(Key, Value)).
+
+option_value_of_type(positive_number, Value0, Value) :-
+    must_be(number, Value0),
+    (   Value0 > 0 -> Value is float(Value0) ; domain_error(positive_number, Value0) ).
+option_value_of_type(positive_integer, Value, Value) :-
+    must_be(positive_integer, Value).
 
 %!  qs_open(+Id, +Mode, +Text, -Status, -Message) is det.
 %
 %   Opens query Text (a string, final full stop optional) under Id in Mode
 %   (`all` or `incremental`). Status is `ok` (Message "") or `error` with
-%   Message a string saying what was wrong: empty or duplicate id, too many
-%   open queries, syntax error, unsafe goal, or, in `all` mode, an exception
-%   or the time limit while computing the solutions.
+%   Message a string saying what was wrong: empty, long or duplicate id,
+%   too many open queries, empty, long or unreadable text, a goal the
+%   allow-list refuses, or, in `all` mode, an exception or the time limit
+%   while computing the solutions.
 
 qs_open(Id, Mode, Text, Status, Message) :-
     catch(open_checked(Id, Mode, Text), error(query(Message0), _), true),
     (   var(Message0)
     ->  Status = ok, Message = ""
-    ;   Status = error, Message = Message0
+    ;   Status = error, cut_text(Message0, Message)
     ).
 
 %!  qs_message(+Exception, -Message) is det.
 %
-%   Message is the text SWI-Prolog prints for Exception.
+%   Message is the text SWI-Prolog prints for Exception, cut to a readable
+%   length.
 
 qs_message(E, Message) :-
     message_string(E, Message).
@@ -89,14 +139,18 @@ qs_message(E, Message) :-
 open_checked(Id, Mode, Text) :-
     check_new_id(Id),
     parse_query(Text, Goal, Bindings),
-    check_safe(Goal),
+    catch(guard_goal(Goal, Guarded), E,
+          (   refusal_message(E, Why)
+          ->  fail_query("refused: ~s", [Why])
+          ;   throw(E)
+          )),
     get_time(Now),
     (   Mode == all
-    ->  all_solutions(Goal, Bindings, Solutions),
+    ->  all_solutions(Guarded, Bindings, Solutions),
         assertz(open_query(Id, solutions(Solutions), Now))
     ;   Mode == incremental
-    ->  engine_stack_limit(Stack),
-        engine_create(Bindings, timed(reasoner_user:Goal), Engine,
+    ->  engine_stack(incremental, Stack),
+        engine_create(Json, timed((reasoner_user:Guarded, bindings_json(Bindings, Json))), Engine,
                       [stack_limit(Stack)]),
         assertz(open_query(Id, engine(Engine), Now))
     ;   fail_query("unknown mode ~q (expected all or incremental)", [Mode])
@@ -104,8 +158,13 @@ open_checked(Id, Mode, Text) :-
 
 check_new_id(Id) :-
     (   Id == "" -> fail_query("empty query id", []) ; true ),
+    max_id_length(MaxId),
+    (   string_length(Id, L), L > MaxId
+    ->  fail_query("query id of ~d characters (at most ~d)", [L, MaxId])
+    ;   true
+    ),
     (   open_query(Id, _, _) -> fail_query("query id '~w' is already open", [Id]) ; true ),
-    config(_, _, MaxOpen, _),
+    qs_option(max_open_queries, MaxOpen),
     qs_open_count(Count),
     (   Count >= MaxOpen
     ->  fail_query("too many open queries (~d): finish some first", [MaxOpen])
@@ -113,89 +172,65 @@ check_new_id(Id) :-
     ).
 
 parse_query(Text, Goal, Bindings) :-
-    catch(term_string(Goal, Text, [variable_names(Names), module(reasoner_user)]),
-          E, fail_query("syntax error in query '~s': ~s", [Text, message(E)])),
-    (   var(Goal) -> fail_query("query '~s' is not a goal", [Text]) ; true ),
-    (   callable(Goal) -> true ; fail_query("query '~s' is not callable", [Text]) ),
+    qs_option(max_query_length, MaxLength),
+    string_length(Text, Length),
+    (   Length > MaxLength
+    ->  fail_query("query of ~d characters (at most ~d: max_query_length)", [Length, MaxLength])
+    ;   true
+    ),
+    (   split_string(Text, "", " \t\r\n", [""])
+    ->  fail_query("empty query: give a goal, e.g. 'determine_goal_region(X)'", [])
+    ;   true
+    ),
+    catch(term_string(Goal, Text, [variable_names(Names), module(reasoner_user),
+                                   quasi_quotations(Quoted)]),
+          E, fail_query("syntax error in query '~s': ~s", [excerpt(Text), message(E)])),
+    (   Quoted == [] -> true ; fail_query("quasi quotations are not allowed in queries", []) ),
+    (   var(Goal) -> fail_query("query '~s' is not a goal", [excerpt(Text)]) ; true ),
+    (   callable(Goal) -> true ; fail_query("query '~s' is not callable", [excerpt(Text)]) ),
     exclude(underscore_name, Names, Bindings).
 
 underscore_name(Name = _) :-
     sub_atom(Name, 0, 1, _, '_').
 
-check_safe(Goal) :-
-    (   sub_term(Sub, Goal), nonvar(Sub), changes_reasoner(Sub, What)
-    ->  fail_query("refused unsafe goal: ~w", [What])
-    ;   true
-    ),
-    (   known_safe(Goal)
-    ->  true
-    ;   catch(safe_goal(reasoner_user:Goal), E,
-              fail_query("refused unsafe goal: ~s", [message(E)])),
-        remember_safe(Goal)
-    ).
+%!  engine_stack(+Mode, -Bytes) is det.
+%
+%   The stack limit of an engine: the `all` query gets a quarter of
+%   max_query_memory, each of the max_open_queries incremental ones an even
+%   share of the rest, at least min_engine_stack/1.
 
-%   The sandbox's call-graph analysis costs milliseconds; goals already
-%   proven safe are remembered (up to 1000 distinct goals, as variants).
-
-known_safe(Goal) :-
-    copy_term(Goal, Key),
-    numbervars(Key, 0, _),
-    safe_goal_cache(Key).
-
-remember_safe(Goal) :-
-    copy_term(Goal, Key),
-    numbervars(Key, 0, _),
-    (   predicate_property(safe_goal_cache(_), number_of_clauses(N)), N >= 1000
-    ->  retractall(safe_goal_cache(_))
-    ;   true
-    ),
-    assertz(safe_goal_cache(Key)).
-
-%   library(sandbox) trusts the clauses of loaded modules, so it would let a
-%   query call the reasoner's own state-changing predicates or assert into
-%   the query module: those are refused here.
-
-changes_reasoner(Module:_, What) :-
-    atom(Module),
-    reasoner_module(Module),
-    format(string(What), "it calls into the reasoner's module ~w", [Module]).
-changes_reasoner(Term, What) :-
-    compound(Term),
-    compound_name_arity(Term, Name, Arity),
-    database_change(Name/Arity),
-    format(string(What), "~w/~w changes the knowledge base", [Name, Arity]).
-
-reasoner_module(world_state).
-reasoner_module(ontology).
-reasoner_module(query_server).
-
-database_change(assert/1).
-database_change(asserta/1).
-database_change(assertz/1).
-database_change(asserta/2).
-database_change(assertz/2).
-database_change(retract/1).
-database_change(retractall/1).
-database_change(abolish/1).
-database_change(abolish/2).
+engine_stack(all, Bytes) :-
+    qs_option(max_query_memory, Memory),
+    min_engine_stack(Min),
+    Bytes is max(Min, Memory // 4).
+engine_stack(incremental, Bytes) :-
+    qs_option(max_query_memory, Memory),
+    qs_option(max_open_queries, MaxOpen),
+    min_engine_stack(Min),
+    Bytes is max(Min, (Memory - Memory // 4) // MaxOpen).
 
 all_solutions(Goal, Bindings, Solutions) :-
-    config(_, _, _, MaxSolutions),
+    qs_option(max_solutions, MaxSolutions),
     Limit is MaxSolutions + 1,
-    engine_stack_limit(Stack),
+    engine_stack(all, Stack),
     engine_create(Solutions0,
-                  timed(findall(Bindings, limit(Limit, reasoner_user:Goal), Solutions0)),
+                  timed(( findall(Bindings, limit(Limit, reasoner_user:Goal), All),
+                          length(All, N),
+                          (   N > MaxSolutions
+                          ->  throw(too_many_solutions(MaxSolutions))
+                          ;   maplist(bindings_json, All, Solutions0)
+                          ) )),
                   Engine, [stack_limit(Stack)]),
-    config(TimeLimit, _, _, _),
-    catch(call_cleanup(next_within(Engine, TimeLimit, Answer), engine_destroy(Engine)),
-          E, fail_query("query failed: ~s", [message(E)])),
-    Answer = the(AllBindings),
-    (   length(AllBindings, N), N > MaxSolutions
-    ->  fail_query("more than ~d solutions: use INCREMENTAL mode", [MaxSolutions])
-    ;   maplist(bindings_json, AllBindings, Solutions)
+    catch(call_cleanup(next_within(Engine, Answer), engine_destroy(Engine)), E, true),
+    (   var(E)
+    ->  Answer = the(Solutions)
+    ;   E = too_many_solutions(Max)
+    ->  fail_query("more than ~d solutions: use INCREMENTAL mode", [Max])
+    ;   fail_query("query failed: ~s", [message(E)])
     ).
 
-next_within(Engine, TimeLimit, Answer) :-
+next_within(Engine, Answer) :-
+    qs_option(query_time_limit, TimeLimit),
     engine_post(Engine, time_limit(TimeLimit)),
     (   engine_next(Engine, Result) -> Answer = the(Result) ; Answer = none ).
 
@@ -218,13 +253,12 @@ next_of(solutions([Json|Rest]), ok, Json, solutions(Rest)) :- !.
 next_of(solutions([]), no_solution, "", solutions([])).
 next_of(exhausted, no_solution, "", exhausted).
 next_of(engine(Engine), Status, Solution, NewState) :-
-    config(TimeLimit, _, _, _),
-    catch(next_within(Engine, TimeLimit, Answer), E, true),
+    catch(next_within(Engine, Answer), E, true),
     (   nonvar(E)
     ->  message_string(E, Solution), Status = query_failed,
         destroy_engine(Engine), NewState = exhausted
-    ;   Answer = the(B)
-    ->  bindings_json(B, Solution), Status = ok, NewState = engine(Engine)
+    ;   Answer = the(Solution)
+    ->  Status = ok, NewState = engine(Engine)
     ;   Status = no_solution, Solution = "",
         destroy_engine(Engine), NewState = exhausted
     ).
@@ -246,7 +280,7 @@ qs_finish(Id) :-
 %   how many.
 
 qs_reap(Reaped) :-
-    config(_, Idle, _, _),
+    qs_option(idle_timeout, Idle),
     get_time(Now),
     Oldest is Now - Idle,
     findall(Id, ( open_query(Id, _, Last), Last < Oldest ), Ids),
@@ -267,21 +301,41 @@ destroy_engine(Engine) :-
     catch(engine_destroy(Engine), _, true).
 
 %   timed(:Goal) runs in the engine: each solution must be found within the
-%   time limit posted with engine_post/2 before each engine_next/2.
+%   time limit posted with engine_post/2 before each engine_next/2. The
+%   alarm is removed on every way out (solution, failure, exception), so
+%   none is left to fire into later work.
 
 timed(Goal) :-
-    (   arm, call(Goal), disarm, ( true ; arm, fail )
+    nb_setval(query_server_alarm, none),
+    catch(timed_solutions(Goal), E, ( disarm, throw(E) )).
+
+timed_solutions(Goal) :-
+    arm,
+    (   call(Goal),
+        disarm,
+        (   true
+        ;   arm, fail
+        )
     ;   disarm, fail
     ).
 
 arm :-
+    (   stopping -> throw(query_server_stop(shutdown)) ; true ),
     engine_fetch(time_limit(Seconds)),
-    alarm(Seconds, throw(time_limit_exceeded(Seconds)), Id, [remove(true)]),
-    nb_setval(query_server_alarm, Id).
+    alarm(Seconds, throw(query_server_stop(time_limit(Seconds))), Alarm, []),
+    nb_setval(query_server_alarm, Alarm),
+    thread_self(Engine),
+    assertz(running_engine(Engine)).
 
 disarm :-
-    nb_getval(query_server_alarm, Id),
-    catch(remove_alarm(Id), _, true).
+    nb_getval(query_server_alarm, Alarm),
+    (   Alarm == none
+    ->  true
+    ;   nb_setval(query_server_alarm, none),
+        thread_self(Engine),
+        retractall(running_engine(Engine)),
+        remove_alarm(Alarm)
+    ).
 
 bindings_json(Bindings, Json) :-
     maplist(binding_pair, Bindings, Pairs),
@@ -300,23 +354,65 @@ json_value(V, V) :- string(V), !.
 json_value(V, J) :- is_list(V), !, maplist(json_value, V, J).
 json_value(V, S) :- format(string(S), "~q", [V]).
 
+%   Messages: exceptions are printed from a copy cut to a few levels, so
+%   that a huge culprit term costs nothing, and the text is cut too.
+
 message_string(E, String) :-
-    (   E = time_limit_exceeded(Seconds)
-    ->  format(string(String), "time limit of ~w s exceeded", [Seconds])
-    ;   message_to_codes(E, Codes)
-    ->  string_codes(String, Codes)
-    ;   format(string(String), "~q", [E])
-    ).
+    (   E = query_server_stop(time_limit(Seconds))
+    ->  format(string(String0), "time limit of ~w s exceeded", [Seconds])
+    ;   E = query_server_stop(shutdown)
+    ->  String0 = "the reasoner is shutting down"
+    ;   E = error(resource_error(stack), _)
+    ->  String0 = "the query ran out of its stack (its share of max_query_memory)"
+    ;   shallow_error(E, Shallow),
+        message_to_codes(Shallow, Codes)
+    ->  string_codes(String0, Codes)
+    ;   format(string(String0), "~W", [E, [quoted(true), max_depth(8)]])
+    ),
+    cut_text(String0, String).
 
 message_to_codes(E, Codes) :-
     catch('$messages':translate_message(E, Lines, []), _, fail),
     with_output_to(codes(Codes0), print_message_lines(current_output, '', Lines)),
     trim_codes(Codes0, Codes).
 
+shallow_error(error(Formal, Context), error(ShallowFormal, ShallowContext)) :-
+    !,
+    shallow(Formal, 8, ShallowFormal),
+    (   nonvar(Context), Context = context(_, _)
+    ->  shallow(Context, 8, ShallowContext)
+    ;   true
+    ).
+shallow_error(E, Shallow) :-
+    shallow(E, 8, Shallow).
+
+shallow(T, _, T) :-
+    \+ compound(T),
+    !.
+shallow(_, 0, '...') :- !.
+shallow(T, _, '...') :-
+    is_dict(T),
+    !.
+shallow(T, Depth, S) :-
+    compound_name_arguments(T, Name, Args),
+    D is Depth - 1,
+    maplist([A, B]>>shallow(A, D, B), Args, ShallowArgs),
+    compound_name_arguments(S, Name, ShallowArgs).
+
 trim_codes(Codes0, Codes) :-
     string_codes(S0, Codes0),
     split_string(S0, "", " \n\t", [S]),
     string_codes(S, Codes).
+
+cut_text(Text, Cut) :-
+    max_message_length(Max),
+    string_length(Text, Length),
+    (   Length =< Max
+    ->  Cut = Text
+    ;   sub_string(Text, 0, Max, _, Start),
+        More is Length - Max,
+        format(string(Cut), "~s... (~d more characters)", [Start, More])
+    ).
 
 fail_query(Format, Args0) :-
     maplist(expand_message, Args0, Args),
@@ -324,4 +420,13 @@ fail_query(Format, Args0) :-
     throw(error(query(Message), _)).
 
 expand_message(message(E), S) :- !, message_string(E, S).
+expand_message(excerpt(Text), S) :- !, excerpt(Text, 200, S).
 expand_message(A, A).
+
+excerpt(Text, Max, Excerpt) :-
+    string_length(Text, Length),
+    (   Length =< Max
+    ->  Excerpt = Text
+    ;   sub_string(Text, 0, Max, _, Start),
+        string_concat(Start, "...", Excerpt)
+    ).

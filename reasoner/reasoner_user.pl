@@ -7,8 +7,8 @@
 
 /** <module> The module client queries run in
 
-Generic queries from the query server are run here, under library(sandbox).
-It sees the manipulation predicates, read-only access to the ontology and the
-world facts, and SWI-Prolog's safe built-ins and RDF queries; it exports
-nothing and holds no state of the reasoner.
+Generic queries from the query server are run here, after query_guard has
+checked them against its allow-list. It sees the manipulation predicates,
+read-only access to the ontology and the world facts, SWI-Prolog's built-ins
+and RDF queries; it exports nothing and holds no state of the reasoner.
 */

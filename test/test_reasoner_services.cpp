@@ -214,9 +214,66 @@ TEST_F(ReasonerServices, UnsafeGoalsRefused)
   {
     const auto q = open(std::string("unsafe-") + goal, goal);
     EXPECT_FALSE(q.ok) << goal;
-    EXPECT_NE(q.message.find("unsafe"), std::string::npos) << goal << ": " << q.message;
+    EXPECT_NE(q.message.find("refused"), std::string::npos) << goal << ": " << q.message;
   }
   EXPECT_TRUE(call("task_knowledge", TaskKnowledge()).response.ok);  // still alive
+}
+
+// The reliability issue's queries, through the node: each is answered within the time limit (0.5 s in
+// reasoner_services.test) + 1 s, in both modes, and none changes what the reasoner answers.
+TEST_F(ReasonerServices, HostileQueriesAreAnsweredAndChangeNothing)
+{
+  const char* hostile[] = {"catch((repeat, fail), _, true)",
+                           "catch((repeat, fail), _, true), repeat, fail",
+                           "format(atom(A), (\"~p\";B))",
+                           "manipulation:clear_world",
+                           "manipulation:replace_world(world([], goal(0, 0), physics(0, 0)))",
+                           "user:qs_set_option(query_time_limit, 30.0)",
+                           "user:qs_open_count(N)",
+                           "X is 2**100000000",
+                           "",
+                           "end_of_file"};
+  int id = 0;
+  for (const char* goal : hostile)
+    for (const uint8_t mode : {PrologQuery::Request::ALL_SOLUTIONS, PrologQuery::Request::INCREMENTAL})
+    {
+      const std::string qid = "hostile-" + std::to_string(id++);
+      const ros::WallTime start = ros::WallTime::now();
+      const auto q = open(qid, goal, mode);
+      if (q.ok)
+      {
+        const auto n = next(qid);
+        EXPECT_NE(n.status, PrologNextSolution::Response::OK) << goal << ": " << n.solution;
+        finish(qid);
+      }
+      EXPECT_LT((ros::WallTime::now() - start).toSec(), 1.5) << goal;
+    }
+  DetermineGoalRegion goal_region;
+  const auto occupants = call("determine_goal_region", goal_region).response;
+  ASSERT_TRUE(occupants.ok) << occupants.message;
+  EXPECT_EQ(occupants.objects, std::vector<std::string>{"car"});
+  ObjectClassification car;
+  car.request.object = "car";
+  const auto classes = call("object_classification", car).response;
+  ASSERT_EQ(classes.solutions.size(), 1u);
+  EXPECT_EQ(classes.solutions[0].object_type, "manipulatable");
+  ASSERT_TRUE(open("limit-still-holds", "repeat, fail").ok);
+  EXPECT_NE(next("limit-still-holds").solution.find("time limit of 0.5 s"), std::string::npos);
+}
+
+TEST_F(ReasonerServices, EmptyQuerySaysSo)
+{
+  const auto q = open("empty", "   ");
+  EXPECT_FALSE(q.ok);
+  EXPECT_NE(q.message.find("empty query"), std::string::npos) << q.message;
+}
+
+TEST_F(ReasonerServices, OversizedQueryRefusedWithoutEcho)
+{
+  const auto q = open("huge", "X = '" + std::string(300000, 'a') + "'");
+  EXPECT_FALSE(q.ok);
+  EXPECT_NE(q.message.find("max_query_length"), std::string::npos) << q.message.substr(0, 200);
+  EXPECT_LT(q.message.size(), 300u);
 }
 
 TEST_F(ReasonerServices, RunawayGoalIsStopped)

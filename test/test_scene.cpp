@@ -49,11 +49,17 @@ TEST(Scene, MissingUrdf) { expectContains(errorOf("missing_urdf.yaml"), "no_such
 TEST(Scene, UnknownGeometry) { expectContains(errorOf("unknown_geometry.yaml"), "unsupported geometry"); }
 TEST(Scene, MissingMass)
 {
-  const auto e = errorOf("missing_mass.yaml");
-  expectContains(e, "car_no_mass.urdf");
-  expectContains(e, "mass missing");
+  for (const char* part : {"car_no_mass.urdf", "mass missing"})
+    expectContains(errorOf("missing_mass.yaml"), part);
 }
 TEST(Scene, PoseOutsideBounds) { expectContains(errorOf("outside_bounds.yaml"), "body 'car': pose outside the world bounds"); }
+TEST(Scene, NanPoseRefused) { expectContains(errorOf("nan_pose.yaml"), "body 'car'.pose: must be [x, y, yaw] of finite numbers"); }
+TEST(Scene, GoalOutsideBounds) { expectContains(errorOf("goal_outside_bounds.yaml"), "goal: outside the world bounds"); }
+TEST(Scene, UnreadableGeometryNamed)
+{
+  for (const char* part : {"car_cone.urdf", "<collision> geometry could not be read"})
+    expectContains(errorOf("unrecognised_geometry.yaml"), part);
+}
 TEST(Scene, YamlSyntaxError) { expectContains(errorOf("syntax_error.yaml"), "YAML syntax error"); }
 TEST(Scene, MissingOwl) { expectContains(errorOf("missing_owl.yaml"), "nowhere.owl"); }
 TEST(Scene, DuplicateBody) { expectContains(errorOf("duplicate_body.yaml"), "body 'wall_north': appears twice"); }

@@ -40,6 +40,17 @@ void seedOmpl(unsigned int seed)
   ompl::msg::setLogLevel(level);
 }
 
+/** The time limit, or earlier when the request's cancellation is set. */
+ompl::base::PlannerTerminationCondition terminationCondition(const PlanRequest& request)
+{
+  auto timed = ompl::base::timedPlannerTerminationCondition(request.time_limit);
+  if (!request.cancellation)
+    return timed;
+  const auto cancellation = request.cancellation;
+  return ompl::base::plannerOrTerminationCondition(
+      timed, ompl::base::PlannerTerminationCondition([cancellation] { return cancellation->cancelled(); }));
+}
+
 template <typename Planner>
 ompl::base::PlannerPtr withGoalBias(const ompl::control::SpaceInformationPtr& si, double goal_bias)
 {
@@ -112,9 +123,15 @@ PlanResult MotionPlanner::plan(const PlanRequest& request)
     ss.setOptimizationObjective(objective);
     ss.setup();
 
+    result.attempted = true;
     const auto start = std::chrono::steady_clock::now();
-    const ompl::base::PlannerStatus status = ss.solve(request.time_limit);
+    const ompl::base::PlannerStatus status = ss.solve(terminationCondition(request));
     result.planning_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (request.cancellation && request.cancellation->cancelled())
+    {
+      result.message = "stopped after " + std::to_string(result.planning_time) + " s: " + request.cancellation->reason();
+      return result;
+    }
     result.exact = status == ompl::base::PlannerStatus::EXACT_SOLUTION;
     if (setup.instantiator())
       result.knowledge = setup.instantiator()->statistics();

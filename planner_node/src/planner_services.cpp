@@ -3,7 +3,10 @@
 #include <geometry_msgs/TransformStamped.h>
 #include <ros/package.h>
 
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <thread>
 
 namespace ontological_planner
 {
@@ -71,6 +74,9 @@ PlannerServices::PlannerServices(ros::NodeHandle& nh) : nh_(nh)
   double wait = 20.0;
   nh.param<std::string>("reasoner", reasoner, "/reasoner");
   nh.param("reasoner_wait", wait, wait);
+  nh.param("reasoner_check_period", reasoner_check_period_, reasoner_check_period_);
+  if (!(reasoner_check_period_ > 0.0))
+    throw core::ReasonerError("parameter ~reasoner_check_period: a positive number of seconds expected");
   nh.param("goal_bias", parameters_.goal_bias, parameters_.goal_bias);
   nh.param("heading_bias", parameters_.heading_bias, parameters_.heading_bias);
   nh.param("propagation_step", parameters_.propagation_step, parameters_.propagation_step);
@@ -104,6 +110,13 @@ const core::Scene& PlannerServices::scene(const std::string& name)
 bool PlannerServices::plan(Plan::Request& req, Plan::Response& res)
 {
   std::lock_guard<std::mutex> lock(planning_);
+  const auto cancellation = std::make_shared<core::PlanCancellation>();
+  {
+    const std::lock_guard<std::mutex> active_lock(active_mutex_);
+    if (!stop_reason_.empty())
+      cancellation->cancel(stop_reason_);
+    active_ = cancellation;
+  }
   try
   {
     const core::Scene& s = scene(req.scene.empty() ? default_scene_ : req.scene);
@@ -113,24 +126,15 @@ bool PlannerServices::plan(Plan::Request& req, Plan::Response& res)
     request.seed = req.seed;
     request.use_knowledge = req.use_knowledge;
     request.parameters = parameters_;
+    request.cancellation = cancellation;
     core::MotionPlanner planner(s, *reasoner_);
-    const core::PlanResult result = planner.plan(request);
+    const core::PlanResult result = watchingTheReasoner(*cancellation, [&] { return planner.plan(request); });
     fillResponse(s, result, res);
     ROS_INFO("planner: %s %s %s seed %u: %s in %.3f s, %u states, %zu reasoner queries", s.name.c_str(),
              req.planner.c_str(), req.use_knowledge ? "knowledge" : "baseline", req.seed, result.message.c_str(),
              result.planning_time, result.tree_states, result.knowledge.reasoner_queries);
-    std::vector<core::Pose2D> initial;
-    for (const auto& b : s.bodies)
-      initial.push_back({b.x, b.y, b.yaw});
-    publishMarkers(s, initial, &result);
-    if (result.success && replay_enabled_)
-    {
-      std::lock_guard<std::mutex> replay_lock(replay_mutex_);
-      replay_scene_ = &s;
-      replay_ = result;
-      replay_index_ = 0;
-      replay_timer_ = nh_.createTimer(ros::Duration(parameters_.propagation_step), &PlannerServices::replayStep, this);
-    }
+    if (result.attempted && !cancellation->cancelled())
+      publishPlan(s, result);
   }
   catch (const std::exception& e)
   {
@@ -138,7 +142,87 @@ bool PlannerServices::plan(Plan::Request& req, Plan::Response& res)
     res.message = e.what();
     ROS_WARN("planner: %s", e.what());
   }
+  const std::lock_guard<std::mutex> active_lock(active_mutex_);
+  active_.reset();
   return true;
+}
+
+core::PlanResult PlannerServices::watchingTheReasoner(core::PlanCancellation& cancellation,
+                                                      const std::function<core::PlanResult()>& plan)
+{
+  std::mutex mutex;
+  std::condition_variable wake;
+  bool finished = false;
+  std::thread watcher([&] {
+    std::unique_lock<std::mutex> lock(mutex);
+    while (!wake.wait_for(lock, std::chrono::duration<double>(reasoner_check_period_), [&] { return finished; }))
+    {
+      lock.unlock();
+      const bool reachable = reasoner_->reachable();
+      lock.lock();
+      if (!reachable && !finished)
+      {
+        cancellation.cancel("the reasoner " + reasoner_->node() + " is gone (its services refuse connections)");
+        return;
+      }
+    }
+  });
+  core::PlanResult result;
+  try
+  {
+    result = plan();
+  }
+  catch (...)
+  {
+    {
+      const std::lock_guard<std::mutex> lock(mutex);
+      finished = true;
+    }
+    wake.notify_all();
+    watcher.join();
+    throw;
+  }
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    finished = true;
+  }
+  wake.notify_all();
+  watcher.join();
+  return result;
+}
+
+void PlannerServices::publishPlan(const core::Scene& s, const core::PlanResult& result)
+{
+  try
+  {
+    std::vector<core::Pose2D> initial;
+    for (const auto& b : s.bodies)
+      initial.push_back({b.x, b.y, b.yaw});
+    publishMarkers(s, initial, &result);
+  }
+  catch (const std::exception& e)
+  {
+    ROS_WARN("planner: the plan's markers could not be drawn: %s", e.what());
+  }
+  if (result.success && replay_enabled_)
+  {
+    std::lock_guard<std::mutex> replay_lock(replay_mutex_);
+    replay_scene_ = &s;
+    replay_ = result;
+    replay_index_ = 0;
+    replay_timer_ = nh_.createTimer(ros::Duration(parameters_.propagation_step), &PlannerServices::replayStep, this);
+  }
+}
+
+void PlannerServices::stop(const std::string& reason)
+{
+  {
+    const std::lock_guard<std::mutex> active_lock(active_mutex_);
+    stop_reason_ = reason;
+    if (active_)
+      active_->cancel(reason);
+  }
+  const std::lock_guard<std::mutex> wait_for_the_pending_plan(planning_);
 }
 
 void PlannerServices::fillResponse(const core::Scene& s, const core::PlanResult& result, Plan::Response& res) const

@@ -21,6 +21,11 @@ RosReasonerClient::RosReasonerClient(ros::NodeHandle& nh, const std::string& rea
                                 " after " + std::to_string(wait_timeout) + " s");
 }
 
+bool RosReasonerClient::reachable() const
+{
+  return ros::service::exists(node_ + "/update_world", false);
+}
+
 template <typename Srv>
 typename Srv::Response RosReasonerClient::call(const std::string& service, Srv srv)
 {

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <set>
 
 namespace ontological_planner::core
@@ -38,11 +39,27 @@ T required(const YAML::Node& node, const std::string& key, const std::string& fi
   }
 }
 
+bool allFinite(const std::vector<double>& values)
+{
+  for (const double v : values)
+    if (!std::isfinite(v))
+      return false;
+  return true;
+}
+
+/** Whether a URDF file has a <collision> element at all (urdfdom drops one whose geometry it cannot read). */
+bool mentionsCollision(const std::string& file)
+{
+  std::ifstream in(file);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return text.find("<collision") != std::string::npos;
+}
+
 void readPose(const YAML::Node& node, const std::string& file, const std::string& element, BodyModel& body)
 {
   const auto pose = required<std::vector<double>>(node, "pose", file, element);
-  if (pose.size() != 3)
-    fail(file, element + ".pose", "must be [x, y, yaw]");
+  if (pose.size() != 3 || !allFinite(pose))
+    fail(file, element + ".pose", "must be [x, y, yaw] of finite numbers");
   body.x = pose[0];
   body.y = pose[1];
   body.yaw = pose[2];
@@ -69,7 +86,10 @@ void readUrdf(const std::string& file, BodyModel& body)
     fail(file, "robot", "has no link");
   const std::string element = "link '" + link->name + "'";
   if (!link->collision || !link->collision->geometry)
-    fail(file, element, "has no collision geometry");
+    fail(file, element,
+         mentionsCollision(file) ? "its <collision> geometry could not be read (urdfdom drops unknown or malformed "
+                                   "geometry; box, sphere or cylinder expected)"
+                                 : "has no collision geometry");
   const auto& geometry = *link->collision->geometry;
   switch (geometry.type)
   {
@@ -80,14 +100,14 @@ void readUrdf(const std::string& file, BodyModel& body)
       body.shape.size_x = box.dim.x;
       body.shape.size_y = box.dim.y;
       body.shape.size_z = box.dim.z;
-      if (box.dim.x <= 0 || box.dim.y <= 0 || box.dim.z <= 0)
+      if (!(box.dim.x > 0 && box.dim.y > 0 && box.dim.z > 0))
         fail(file, element, "box size must be positive");
       break;
     }
     case urdf::Geometry::SPHERE:
       body.shape.type = Shape::Type::Sphere;
       body.shape.radius = static_cast<const urdf::Sphere&>(geometry).radius;
-      if (body.shape.radius <= 0)
+      if (!(body.shape.radius > 0))
         fail(file, element, "sphere radius must be positive");
       break;
     case urdf::Geometry::CYLINDER:
@@ -96,7 +116,7 @@ void readUrdf(const std::string& file, BodyModel& body)
       body.shape.type = Shape::Type::Cylinder;
       body.shape.radius = cylinder.radius;
       body.shape.length = cylinder.length;
-      if (cylinder.radius <= 0 || cylinder.length <= 0)
+      if (!(cylinder.radius > 0 && cylinder.length > 0))
         fail(file, element, "cylinder radius and length must be positive");
       break;
     }
@@ -106,8 +126,8 @@ void readUrdf(const std::string& file, BodyModel& body)
   if (!link->inertial)
     fail(file, element, "has no <inertial> (mass missing)");
   body.mass = link->inertial->mass;
-  if (!(body.mass > 0))
-    fail(file, element, "mass must be positive");
+  if (!(body.mass > 0) || !std::isfinite(body.mass))
+    fail(file, element, "mass must be a positive number");
 }
 }  // namespace
 
@@ -194,8 +214,8 @@ Scene loadScene(const std::string& file)
     fail(file, "scene", "missing 'bounds'");
   const auto xs = required<std::vector<double>>(bounds, "x", file, "bounds");
   const auto ys = required<std::vector<double>>(bounds, "y", file, "bounds");
-  if (xs.size() != 2 || ys.size() != 2 || xs[0] >= xs[1] || ys[0] >= ys[1])
-    fail(file, "bounds", "x and y must be [min, max] with min < max");
+  if (xs.size() != 2 || ys.size() != 2 || !allFinite(xs) || !allFinite(ys) || !(xs[0] < xs[1]) || !(ys[0] < ys[1]))
+    fail(file, "bounds", "x and y must be [min, max] of finite numbers with min < max");
   scene.x_min = xs[0];
   scene.x_max = xs[1];
   scene.y_min = ys[0];
@@ -208,15 +228,19 @@ Scene loadScene(const std::string& file)
     scene.physics.step = required<double>(physics, "step", file, "physics");
     scene.physics.cfm = required<double>(physics, "cfm", file, "physics");
     scene.physics.erp = required<double>(physics, "erp", file, "physics");
-    if (scene.physics.friction < 0 || scene.physics.gravity <= 0 || scene.physics.step <= 0 || scene.physics.cfm < 0 ||
-        scene.physics.erp <= 0 || scene.physics.erp > 1)
+    const auto& p = scene.physics;
+    if (!allFinite({p.friction, p.gravity, p.step, p.cfm, p.erp}) || !(p.friction >= 0) || !(p.gravity > 0) ||
+        !(p.step > 0) || !(p.cfm >= 0) || !(p.erp > 0 && p.erp <= 1))
       fail(file, "physics", "friction >= 0, gravity > 0, step > 0, cfm >= 0 and 0 < erp <= 1 expected");
   }
   const auto goal = required<std::vector<double>>(root, "goal", file, "scene");
-  if (goal.size() != 2)
-    fail(file, "goal", "must be [x, y]");
+  if (goal.size() != 2 || !allFinite(goal))
+    fail(file, "goal", "must be [x, y] of finite numbers");
   scene.goal_x = goal[0];
   scene.goal_y = goal[1];
+  if (!(scene.goal_x >= scene.x_min && scene.goal_x <= scene.x_max && scene.goal_y >= scene.y_min &&
+        scene.goal_y <= scene.y_max))
+    fail(file, "goal", "outside the world bounds");
 
   const YAML::Node bodies = root["bodies"];
   if (!bodies || !bodies.IsSequence() || bodies.size() == 0)
@@ -232,7 +256,7 @@ Scene loadScene(const std::string& file)
       fail(file, named, "appears twice");
     body.urdf_file = scene.directory + "/" + required<std::string>(bodies[i], "urdf", file, named);
     readPose(bodies[i], file, named, body);
-    if (body.x < scene.x_min || body.x > scene.x_max || body.y < scene.y_min || body.y > scene.y_max)
+    if (!(body.x >= scene.x_min && body.x <= scene.x_max && body.y >= scene.y_min && body.y <= scene.y_max))
       fail(file, named, "pose outside the world bounds");
     readUrdf(body.urdf_file, body);
     scene.bodies.push_back(body);

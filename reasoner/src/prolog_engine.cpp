@@ -94,6 +94,14 @@ PrologEngine::PrologEngine()
     throw ReasonerError("cannot initialise SWI-Prolog");
 }
 
+void PrologEngine::stopQueries()
+{
+  const bool attached_here = PL_thread_self() == -1;
+  callOnce("query_server", "qs_stop", 0, [](term_t) {});
+  if (attached_here)
+    PL_thread_destroy_engine();
+}
+
 PrologEngine& PrologEngine::instance()
 {
   static PrologEngine engine;

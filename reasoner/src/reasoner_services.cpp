@@ -48,21 +48,9 @@ ReasonerServices::ReasonerServices(ros::NodeHandle& nh)
   nh.param("tbox_files", tbox_files, std::vector<std::string>{package_dir + "/owl/manipulation.owl"});
   std::string scene_owl;
   nh.param<std::string>("scene_owl", scene_owl, "");
-  double time_limit = 1.0;
-  double idle_timeout = 60.0;
-  int max_open = 256;
-  int max_solutions = 100000;
-  nh.param("query_time_limit", time_limit, time_limit);
-  nh.param("idle_timeout", idle_timeout, idle_timeout);
-  nh.param("max_open_queries", max_open, max_open);
-  nh.param("max_solutions", max_solutions, max_solutions);
 
   reasoner_ = std::make_unique<core::PrologReasoner>(module_dir, tbox_files);
-  PrologEngine::instance().callOnce("query_server", "qs_configure", 4, [&](term_t args) {
-    if (!PL_put_float(args, time_limit) || !PL_put_float(args + 1, idle_timeout) ||
-        !PL_put_integer(args + 2, max_open) || !PL_put_integer(args + 3, max_solutions))
-      throw ReasonerError("cannot pass the query server's configuration to Prolog");
-  });
+  configureQueryServer(nh);
   if (!scene_owl.empty())
   {
     reasoner_->loadScene(scene_owl);
@@ -80,7 +68,45 @@ ReasonerServices::ReasonerServices(ros::NodeHandle& nh)
   services_.push_back(nh.advertiseService("task_knowledge", &ReasonerServices::taskKnowledge, this));
   services_.push_back(nh.advertiseService("update_world", &ReasonerServices::updateWorld, this));
   services_.push_back(nh.advertiseService("load_scene", &ReasonerServices::loadScene, this));
-  reaper_ = nh.createTimer(ros::Duration(std::max(0.05, idle_timeout / 4.0)), &ReasonerServices::reapIdleQueries, this);
+  reaper_ = nh.createTimer(ros::Duration(std::max(0.05, queryServerOption("idle_timeout") / 4.0)),
+                           &ReasonerServices::reapIdleQueries, this);
+}
+
+void ReasonerServices::configureQueryServer(ros::NodeHandle& nh)
+{
+  auto& engine = PrologEngine::instance();
+  for (const auto& row : engine.solutions("query_server", "qs_option", {PrologArg::var(), PrologArg::var()}))
+  {
+    const std::string key = textOf(row[0]);
+    XmlRpc::XmlRpcValue value;
+    if (!nh.getParam(key, value))
+      continue;
+    std::string text;
+    if (value.getType() == XmlRpc::XmlRpcValue::TypeInt)
+      text = std::to_string(static_cast<int>(value));
+    else if (value.getType() == XmlRpc::XmlRpcValue::TypeDouble)
+      text = std::to_string(static_cast<double>(value));
+    else
+      throw ReasonerError("parameter " + nh.resolveName(key) + ": a number expected");
+    try
+    {
+      engine.solutions("query_server", "qs_set_option", {PrologArg::atom(key), PrologArg::string(text)});
+    }
+    catch (const ReasonerError& e)
+    {
+      throw ReasonerError("parameter " + nh.resolveName(key) + ": " + e.what());
+    }
+  }
+}
+
+double ReasonerServices::queryServerOption(const std::string& key)
+{
+  const auto rows =
+      PrologEngine::instance().solutions("query_server", "qs_option", {PrologArg::atom(key), PrologArg::var()});
+  const auto* value = rows.empty() ? nullptr : std::get_if<double>(&rows[0][1]);
+  if (!value)
+    throw ReasonerError("the query server has no option " + key);
+  return *value;
 }
 
 bool ReasonerServices::query(PrologQuery::Request& req, PrologQuery::Response& res)
@@ -132,6 +158,14 @@ bool ReasonerServices::nextSolution(PrologNextSolution::Request& req, PrologNext
     res.solution = e.what();
   }
   return true;
+}
+
+void ReasonerServices::finishAllQueries()
+{
+  PrologFinish::Request all;
+  all.id = "*";
+  PrologFinish::Response none;
+  finish(all, none);
 }
 
 bool ReasonerServices::finish(PrologFinish::Request& req, PrologFinish::Response&)

@@ -1,6 +1,7 @@
 // One planning run, in process (ROS-free): the unit of work of scripts/benchmark_suite.
 //   plan_once SCENE_YAML PLANNER knowledge|baseline SEED TIME_LIMIT [HEADING_BIAS]
-// Prints one JSON object with the run's figures; exit 0 whether solved or not, 2 on bad arguments.
+// Prints one JSON object with the run's figures; exit 0 whether solved or not, 1 when the run could not be
+// made (a broken scene, OWL or request: the message goes to stderr), 2 on bad arguments.
 #include "ontological_planner/motion_planner.h"
 #include "ontological_planner/prolog_reasoner.h"
 
@@ -53,6 +54,11 @@ int main(int argc, char** argv)
       request.parameters.heading_bias = std::stod(argv[6]);
     MotionPlanner planner(scene, reasoner);
     const PlanResult r = planner.plan(request);
+    if (!r.attempted)
+    {
+      std::fprintf(stderr, "plan_once: %s: %s\n", argv[1], r.message.c_str());
+      return 1;
+    }
     std::printf(
         "{\"scene\": %s, \"planner\": %s, \"mode\": %s, \"seed\": %u, \"time\": %.6f, \"solved\": %s, "
         "\"exact\": %s, \"approximate\": %s, \"solution_difference\": %.6f, \"solution_length\": %.6f, "

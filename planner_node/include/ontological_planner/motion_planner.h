@@ -5,6 +5,9 @@
 
 #include <ompl/base/Planner.h>
 
+#include <atomic>
+#include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -21,6 +24,34 @@ struct PlannerParameters
   double projection_cell{0.25};       ///< m, cell size of the projection (KPIECE1, PDST, EST)
 };
 
+/**
+ * \brief Lets another thread stop a plan before its time limit (a shutdown, a reasoner that is gone), with
+ * the reason the result reports. The planner checks it at every iteration; thread-safe.
+ */
+class PlanCancellation
+{
+public:
+  /** \brief Asks the plan to stop; the first reason given is the one reported. */
+  void cancel(const std::string& reason)
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (!cancelled_)
+      reason_ = reason;
+    cancelled_ = true;
+  }
+  bool cancelled() const { return cancelled_; }
+  std::string reason() const
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return reason_;
+  }
+
+private:
+  std::atomic<bool> cancelled_{false};
+  mutable std::mutex mutex_;
+  std::string reason_;
+};
+
 /** \brief A planning request. */
 struct PlanRequest
 {
@@ -29,6 +60,7 @@ struct PlanRequest
   unsigned int seed{1};
   bool use_knowledge{true};
   PlannerParameters parameters;
+  std::shared_ptr<const PlanCancellation> cancellation;  ///< none: the plan runs to its time limit or solution
 };
 
 /** \brief The outcome of Algorithm 1, with the re-simulated solution. */
@@ -36,6 +68,7 @@ struct PlanResult
 {
   bool success{false};  ///< an exact solution that re-simulates to the goal without forbidden contact
   bool exact{false};    ///< the planner reported an exact solution
+  bool attempted{false};  ///< the planner ran: false when the request, the scene or its knowledge was refused
   std::string message;
   double planning_time{0.0};
   double solution_difference{0.0};  ///< goal distance of the best path's end (0 for an exact solution)

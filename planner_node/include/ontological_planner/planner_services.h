@@ -9,6 +9,7 @@
 #include <tf2_ros/transform_broadcaster.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -21,8 +22,12 @@ namespace ontological_planner
  * the bodies as replayed) and a real-time replay of the solution with a TF frame per body.
  *
  * Parameters (private): ~scenes_dir, ~default_scene (paper_room), ~reasoner (/reasoner),
- * ~reasoner_wait (20 s), ~frame_id (map), ~replay (true), ~goal_bias (0.05), ~heading_bias (0.6),
- * ~propagation_step (0.05 s), ~min_control_steps (1), ~max_control_steps (20), ~projection_cell (0.25 m).
+ * ~reasoner_wait (20 s), ~reasoner_check_period (0.5 s), ~frame_id (map), ~replay (true), ~goal_bias (0.05),
+ * ~heading_bias (0.6), ~propagation_step (0.05 s), ~min_control_steps (1), ~max_control_steps (20),
+ * ~projection_cell (0.25 m).
+ *
+ * While a plan runs, the reasoner is checked every ~reasoner_check_period: a reasoner that is gone stops
+ * the plan with that reason, in both modes.
  */
 class PlannerServices
 {
@@ -30,8 +35,19 @@ public:
   /** \brief Connects to the reasoner and advertises ~plan; throws core::ReasonerError if it is not there. */
   explicit PlannerServices(ros::NodeHandle& private_nh);
 
+  /**
+   * \brief Stops the plan in progress (its request is answered with reason) and refuses new ones the same
+   * way; returns once the pending request has been answered. Thread-safe.
+   */
+  void stop(const std::string& reason);
+
 private:
   bool plan(Plan::Request& req, Plan::Response& res);
+  /** Runs plan while a thread checks the reasoner; cancels it when the reasoner is gone. */
+  core::PlanResult watchingTheReasoner(core::PlanCancellation& cancellation,
+                                       const std::function<core::PlanResult()>& plan);
+  /** Markers of the plan and the replay of its solution; a failure there is logged, not reported. */
+  void publishPlan(const core::Scene& scene, const core::PlanResult& result);
   const core::Scene& scene(const std::string& name);
   void fillResponse(const core::Scene& scene, const core::PlanResult& result, Plan::Response& res) const;
   void publishMarkers(const core::Scene& scene, const std::vector<core::Pose2D>& poses, const core::PlanResult* result);
@@ -43,7 +59,11 @@ private:
   core::PlannerParameters parameters_;
   std::unique_ptr<RosReasonerClient> reasoner_;
   std::map<std::string, core::Scene> scenes_;
+  double reasoner_check_period_{0.5};
   std::mutex planning_;  ///< one plan at a time: the reasoner holds one world state
+  std::mutex active_mutex_;
+  std::shared_ptr<core::PlanCancellation> active_;  ///< of the plan in progress
+  std::string stop_reason_;                         ///< set by stop(): every plan is refused with it
 
   ros::ServiceServer plan_service_;
   ros::Publisher robot_path_pub_, markers_pub_;

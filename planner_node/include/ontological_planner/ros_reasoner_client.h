@@ -12,7 +12,7 @@ namespace ontological_planner
 /**
  * \brief core::Reasoner over ROS: the typed services of a reasoner node.
  *
- * Uses persistent connections; a call that fails (node gone, timeout) throws core::ReasonerError.
+ * A call that fails (node gone) throws core::ReasonerError.
  */
 class RosReasonerClient : public core::Reasoner
 {
@@ -29,6 +29,15 @@ public:
   std::vector<core::RegionValidity> regionValidity() override { return regionValidityOf(""); }
   std::vector<core::RegionValidity> regionValidityOf(const std::string& object) override;
   core::TaskKnowledge taskKnowledge() override;
+
+  /**
+   * \brief Whether the reasoner node still accepts connections (asks the master, then connects to one of
+   * its services: a killed node is still registered but refuses the connection). Thread-safe.
+   */
+  bool reachable() const;
+
+  /** \brief The reasoner node's resolved name. */
+  const std::string& node() const { return node_; }
 
 private:
   template <typename Srv>

@@ -54,6 +54,13 @@ public:
   void callOnce(const std::string& module, const std::string& predicate, int arity,
                 const std::function<void(term_t)>& build_args);
 
+  /**
+   * \brief Stops the client query computing now and every one started later (query_server:qs_stop/0): they
+   * fail with "the reasoner is shutting down". Meant for another thread than the one running the query
+   * (a signal thread): that thread gets a Prolog engine for the call and gives it back.
+   */
+  void stopQueries();
+
 private:
   PrologEngine();
 };

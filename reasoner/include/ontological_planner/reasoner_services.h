@@ -25,14 +25,18 @@ namespace ontological_planner
  * \brief ROS face of the reasoner: json_prolog-compatible generic services and one typed
  * service per predicate, all translated to PrologReasoner and the query server module.
  *
- * Parameters (private): ~module_dir, ~tbox_files, ~scene_owl, ~query_time_limit (1.0 s),
- * ~idle_timeout (60 s), ~max_open_queries (256), ~max_solutions (100000).
+ * Parameters (private): ~module_dir, ~tbox_files, ~scene_owl, and one per option of the query server
+ * (query_server.pl's option_default/3 holds their names and defaults: ~query_time_limit, ~idle_timeout,
+ * ~max_open_queries, ~max_solutions, ~max_query_memory, ~max_query_length).
  */
 class ReasonerServices
 {
 public:
   /** \brief Loads modules and ontologies and advertises the services; throws ReasonerError. */
   explicit ReasonerServices(ros::NodeHandle& private_nh);
+
+  /** \brief Finishes every open query (frees their engines), as ~finish with id '*'. */
+  void finishAllQueries();
 
 private:
   bool query(PrologQuery::Request& req, PrologQuery::Response& res);
@@ -47,6 +51,9 @@ private:
   bool updateWorld(UpdateWorld::Request& req, UpdateWorld::Response& res);
   bool loadScene(LoadScene::Request& req, LoadScene::Response& res);
   void reapIdleQueries(const ros::TimerEvent&);
+  /** Passes every ~parameter named like a query server option to it; throws ReasonerError on a bad value. */
+  void configureQueryServer(ros::NodeHandle& nh);
+  static double queryServerOption(const std::string& key);
 
   std::unique_ptr<core::PrologReasoner> reasoner_;
   std::vector<ros::ServiceServer> services_;
