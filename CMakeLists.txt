@@ -103,7 +103,7 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
 
   catkin_add_gtest(test_prolog_reasoner test/test_prolog_reasoner.cpp)
-  target_link_libraries(test_prolog_reasoner op_reasoning)
+  target_link_libraries(test_prolog_reasoner op_reasoning op_core)
   target_compile_definitions(test_prolog_reasoner PRIVATE SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
   catkin_add_gtest(test_scene test/test_scene.cpp)
@@ -126,7 +126,7 @@ if(CATKIN_ENABLE_TESTING)
     DEPENDENCIES plan_once)
 
   add_rostest_gtest(test_reasoner_services test/reasoner_services.test test/test_reasoner_services.cpp)
-  target_link_libraries(test_reasoner_services ${catkin_LIBRARIES})
+  target_link_libraries(test_reasoner_services op_ros ${catkin_LIBRARIES})
   add_dependencies(test_reasoner_services ${PROJECT_NAME}_generate_messages_cpp reasoner_node)
   add_rostest(test/reasoner_rospy.test DEPENDENCIES reasoner_node ${PROJECT_NAME}_generate_messages_py)
   add_rostest(test/planner.test DEPENDENCIES reasoner_node planner_node ${PROJECT_NAME}_generate_messages_py)

@@ -8,6 +8,9 @@ OUT := $(ROOT)/.build/demo
 ENV := export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$$PATH; source $(WS)/devel/setup.bash
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 DEB_PACKAGES := $(shell grep -v '^\#' $(ROOT)/config/debian-packages.txt)
+JOBS ?= 2
+BUILD_TYPE ?= Release
+PKG := $(WS)/src/ontological_planner
 
 .PHONY: demo test deps build benchmark clean
 
@@ -19,13 +22,15 @@ deps:
 	fi
 
 build: deps
-	@# the workspace builds a copy of the sources: a link back into the repository would make the
-	@# package contain its own workspace, and rosrun/roslaunch would find every file twice
-	@mkdir -p $(WS)/src/ontological_planner && rsync -a --delete --exclude /.build --exclude /.git $(ROOT)/ $(WS)/src/ontological_planner/
+	@# The workspace's package folder links each entry of the repository (not the repository itself, which
+	@# holds the workspace: rosrun would find every executable again below .build), so an edit in the
+	@# repository is live at once; CMake compiles the files by their real paths, in the repository.
+	@rm -rf $(PKG) && mkdir -p $(PKG) && for entry in $(ROOT)/* $(ROOT)/.ci; do ln -s "$$entry" $(PKG)/; done
 	cd $(WS) && export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$$PATH && \
-	  catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release -j2 > $(WS)/build.log 2>&1 || \
+	  catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) -j$(JOBS) > $(WS)/build.log 2>&1 || \
 	  { tail -40 $(WS)/build.log; echo "build failed: see $(WS)/build.log"; exit 1; }
-	@echo "built: $(WS) (log: $(WS)/build.log)"
+	@grep -A4 -E "(warning|error):" $(WS)/build.log || true
+	@echo "built: $(WS) (log: $(WS)/build.log; $$(grep -c 'warning:' $(WS)/build.log) compiler warnings)"
 
 test: build
 	rm -rf $(WS)/build/test_results

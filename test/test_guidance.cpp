@@ -70,7 +70,9 @@ TEST(Heading, TowardsThePushRegionThenAlongThePushThenToTheGoal)
   Guidance g(paperRoom());
   const auto& regions = g.setup.knowledge().regions;
   const auto start = g.withRobotAt(-2.2, -1.2, 1.2);
-  const size_t region = *g.goal.pushRegion(start.get());
+  const auto push_region = g.goal.pushRegion(start.get());
+  ASSERT_TRUE(push_region.has_value());
+  const size_t region = *push_region;
   ASSERT_LT(regions[region].local.cx, 0.0);  // the rear region
   std::vector<Pose2D> poses;
   g.setup.physics().poses(stateValues(start.get()), poses);

@@ -38,13 +38,18 @@ TEST_F(GoalFixture, BiasTargetsAValidRegionWhileTheCarOccupiesTheGoal)
 TEST_F(GoalFixture, ThePushRegionIsTheNearerOneWhenNeitherPushIsObstructed)
 {
   const auto& regions = setup.knowledge().regions;
-  EXPECT_LT(regions[*goal.pushRegion(withPoses(-2.2, -1.2, 1.2).get())].local.cx, 0.0);  // rear
-  EXPECT_GT(regions[*goal.pushRegion(withPoses(2.6, 0.6, 1.2).get())].local.cx, 0.0);    // front
+  const auto from_behind = goal.pushRegion(withPoses(-2.2, -1.2, 1.2).get());
+  const auto from_ahead = goal.pushRegion(withPoses(2.6, 0.6, 1.2).get());
+  ASSERT_TRUE(from_behind.has_value() && from_ahead.has_value());
+  EXPECT_LT(regions[*from_behind].local.cx, 0.0);  // rear
+  EXPECT_GT(regions[*from_ahead].local.cx, 0.0);   // front
 }
 
 TEST_F(GoalFixture, DistanceLeadsToTheRegionNotTheGoal)
 {
-  const auto region = *goal.pushRegion(withPoses(-2.2, -1.2, 1.2).get());
+  const auto push_region = goal.pushRegion(withPoses(-2.2, -1.2, 1.2).get());
+  ASSERT_TRUE(push_region.has_value());
+  const size_t region = *push_region;
   const bool rear = setup.knowledge().regions[region].local.cx < 0;
   const double region_x = rear ? 0.45 : 1.95;
   // moving towards the region lowers the distance; sitting on the goal (beside the car) does not satisfy it

@@ -4,7 +4,8 @@
 - SIGINT or SIGTERM stops the reasoner within 1 s, exit 0, also in the middle of a query (which is
   answered with an error);
 - a reasoner killed during a plan is reported by the planner within 2 s, in both modes, as such;
-- SIGINT or SIGTERM stops the planner within 1 s in the middle of a plan, whose request is answered.
+- SIGINT or SIGTERM stops the planner within 1 s in the middle of a plan, whose request is answered;
+- a request to a planner whose reasoner is already gone is refused at once, naming the reasoner.
 The planner plans in test/scenes/faults/boxed_in, where the robot is walled in: every plan runs to
 its time limit unless something stops it.
 """
@@ -124,6 +125,21 @@ class NodeFaults(unittest.TestCase):
             seconds, code = exit_seconds(planner, signal.SIGTERM)
             self.assertLess(seconds, 1.0)
             reasoner.wait()
+
+    def test_reasoner_gone_before_the_request(self):
+        reasoner = start_reasoner("vanished_reasoner", 1.0)
+        planner = start_planner("lonely_planner", "vanished_reasoner")
+        reasoner.send_signal(signal.SIGTERM)
+        reasoner.wait(timeout=30)
+        start = time.monotonic()
+        response = rospy.ServiceProxy("/lonely_planner/plan", Plan)(
+            scene="", planner="KPIECE1", time_limit=10.0, seed=1, use_knowledge=True)
+        print("reasoner gone before the request: answered in %.2f s: %s" % (time.monotonic() - start,
+                                                                          response.message))
+        self.assertLess(time.monotonic() - start, 5.0)
+        self.assertFalse(response.success)
+        self.assertIn("vanished_reasoner", response.message)
+        exit_seconds(planner, signal.SIGINT)
 
     def test_planner_stops_within_a_second_and_answers(self):
         reasoner = start_reasoner("steady_reasoner", 1.0)

@@ -69,16 +69,6 @@ class PlannerNode(unittest.TestCase):
             self.assertFalse(response.success, kwargs)
             self.assertIn(expected, response.message)
 
-    def test_zz_reasoner_down(self):
-        # runs last (alphabetical order): stop the reasoner, then ask for a plan
-        subprocess.run(["rosnode", "kill", "/reasoner"], check=True, capture_output=True, timeout=30)
-        time.sleep(1.0)
-        start = time.time()
-        response = self.request("KPIECE1", 1)
-        self.assertLess(time.time() - start, 5.0)
-        self.assertFalse(response.success)
-        self.assertIn("reasoner", response.message)
-
 
 if __name__ == "__main__":
     rostest.rosrun("ontological_planner", "planner_experiment", PlannerNode)

@@ -1,5 +1,6 @@
 // gtest of the in-process reasoner (ROS-free): the C++ face of the Prolog predicates.
 #include "ontological_planner/prolog_reasoner.h"
+#include "ontological_planner/scene.h"
 
 #include <gtest/gtest.h>
 
@@ -12,20 +13,15 @@ namespace
 {
 const std::string kSource = SOURCE_DIR;
 
+/** paper_room's initial world as the planner reads it (scene.yaml + URDFs), with the car at car_x. */
 WorldFacts paperRoomWorld(double car_x = 1.2)
 {
-  WorldFacts w;
-  w.bodies = {{"robot", -2.2, -1.2, 0.0, 0.2, 0.2, 0.2, 1.0, false},
-              {"car", car_x, 0.6, 0.0, 0.5, 0.25, 0.2, 2.0, false},
-              {"wall_north", 0.0, 2.1, 0.0, 3.2, 0.1, 0.3, 10.0, true},
-              {"wall_south", 0.0, -2.1, 0.0, 3.2, 0.1, 0.3, 10.0, true},
-              {"wall_east", 3.1, 0.0, 0.0, 0.1, 2.2, 0.3, 10.0, true},
-              {"wall_west", -3.1, 0.0, 0.0, 0.1, 2.2, 0.3, 10.0, true}};
-  w.goal_x = 1.2;
-  w.goal_y = 0.6;
-  w.friction = 0.5;
-  w.gravity = 9.81;
-  return w;
+  static const Scene scene = loadScene(kSource + "/scenes/paper_room/scene.yaml");
+  WorldFacts world = scene.initialWorldFacts();
+  for (auto& b : world.bodies)
+    if (b.name == "car")
+      b.x = car_x;
+  return world;
 }
 
 class PrologReasonerTest : public ::testing::Test

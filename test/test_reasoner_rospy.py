@@ -4,20 +4,12 @@ import os
 import subprocess
 import unittest
 
+import rospkg
 import rospy
 import rostest
 
-from ontological_planner.msg import BodyFacts
 from ontological_planner.prolog import Prolog, PrologError
-from ontological_planner.srv import DetermineGoalRegion, UpdateWorld
-
-
-def paper_room(car_x):
-    def body(name, x, y, hx, hy, mass, anchored):
-        return BodyFacts(name=name, x=x, y=y, yaw=0.0, half_x=hx, half_y=hy, half_z=0.2, mass=mass, anchored=anchored)
-    return [body("robot", -2.2, -1.2, 0.2, 0.2, 1.0, False), body("car", car_x, 0.6, 0.5, 0.25, 2.0, False),
-            body("wall_north", 0, 2.1, 3.2, 0.1, 10, True), body("wall_south", 0, -2.1, 3.2, 0.1, 10, True),
-            body("wall_east", 3.1, 0, 0.1, 2.2, 10, True), body("wall_west", -3.1, 0, 0.1, 2.2, 10, True)]
+from ontological_planner.srv import DetermineGoalRegion, PrologNextSolution, PrologNextSolutionResponse
 
 
 class RospyClient(unittest.TestCase):
@@ -25,10 +17,10 @@ class RospyClient(unittest.TestCase):
     def setUpClass(cls):
         rospy.init_node("test_reasoner_rospy")
         cls.prolog = Prolog("/reasoner", timeout=30.0)
-        rospy.wait_for_service("/reasoner/update_world", timeout=30.0)
-        update = rospy.ServiceProxy("/reasoner/update_world", UpdateWorld)
-        response = update(bodies=paper_room(1.2), goal_x=1.2, goal_y=0.6, friction=0.5, gravity=9.81)
-        assert response.ok, response.message
+        # the scene's initial world, read by the planner's own loader (poses from scene.yaml, sizes from URDF)
+        scene = rospkg.RosPack().get_path("ontological_planner") + "/scenes/paper_room/scene.yaml"
+        subprocess.run(["rosrun", "ontological_planner", "formulate_ontology", "_scene:=" + scene,
+                        "_wait_timeout:=30"], check=True, stdout=subprocess.DEVNULL)
 
     def test_query_yields_dicts(self):
         solutions = list(self.prolog.query("object_classification(O, T, M)"))
@@ -59,6 +51,8 @@ class RospyClient(unittest.TestCase):
         handle = self.prolog.query("between(1, 1000, X)")
         self.assertEqual(next(iter(handle)), {"X": 1})
         handle.finish()
+        nxt = rospy.ServiceProxy("/reasoner/next_solution", PrologNextSolution)
+        self.assertEqual(nxt(id=handle.id).status, PrologNextSolutionResponse.WRONG_ID)
 
     def test_typed_service_from_python(self):
         goal = rospy.ServiceProxy("/reasoner/determine_goal_region", DetermineGoalRegion)

@@ -11,6 +11,9 @@
 #include <ontological_planner/TaskKnowledge.h>
 #include <ontological_planner/UpdateWorld.h>
 #include <ontological_planner/ValidRegion.h>
+#include "ontological_planner/ros_reasoner_client.h"
+#include "ontological_planner/scene.h"
+
 #include <ros/package.h>
 #include <ros/ros.h>
 
@@ -29,30 +32,17 @@ Srv call(const std::string& name, Srv srv)
   return srv;
 }
 
-BodyFacts body(const std::string& name, double x, double y, double hx, double hy, double mass, bool anchored)
-{
-  BodyFacts b;
-  b.name = name;
-  b.x = x;
-  b.y = y;
-  b.half_x = hx;
-  b.half_y = hy;
-  b.half_z = 0.2;
-  b.mass = mass;
-  b.anchored = anchored;
-  return b;
-}
-
+/** paper_room's initial world as the planner reads it (scene.yaml + URDFs), with the car at car_x. */
 UpdateWorld paperRoom(double car_x)
 {
+  static const auto scene =
+      core::loadScene(ros::package::getPath("ontological_planner") + "/scenes/paper_room/scene.yaml");
+  auto world = scene.initialWorldFacts();
+  for (auto& b : world.bodies)
+    if (b.name == "car")
+      b.x = car_x;
   UpdateWorld srv;
-  srv.request.bodies = {body("robot", -2.2, -1.2, 0.2, 0.2, 1.0, false), body("car", car_x, 0.6, 0.5, 0.25, 2.0, false),
-                        body("wall_north", 0, 2.1, 3.2, 0.1, 10, true),  body("wall_south", 0, -2.1, 3.2, 0.1, 10, true),
-                        body("wall_east", 3.1, 0, 0.1, 2.2, 10, true),   body("wall_west", -3.1, 0, 0.1, 2.2, 10, true)};
-  srv.request.goal_x = 1.2;
-  srv.request.goal_y = 0.6;
-  srv.request.friction = 0.5;
-  srv.request.gravity = 9.81;
+  srv.request = updateWorldRequest(world);
   return srv;
 }
 

@@ -68,7 +68,7 @@ std::shared_ptr<const InstantiatedKnowledge> KnowledgeInstantiator::instantiate(
     ++statistics_.cache_hits;
     if (hit->second->region_valid != answer->region_valid || hit->second->goal_occupants != answer->goal_occupants)
       ++statistics_.mismatches;
-    return hit->second;
+    return answer;
   }
   cache_.emplace(key, answer);
   return answer;

@@ -6,7 +6,6 @@
 #include <ontological_planner/ManipulationRegions.h>
 #include <ontological_planner/ObjectClassification.h>
 #include <ontological_planner/TaskKnowledge.h>
-#include <ontological_planner/UpdateWorld.h>
 #include <ontological_planner/ValidRegion.h>
 
 namespace ontological_planner
@@ -44,9 +43,9 @@ void RosReasonerClient::loadScene(const std::string& owl_file)
   call("load_scene", srv);
 }
 
-void RosReasonerClient::updateWorld(const core::WorldFacts& world)
+UpdateWorld::Request updateWorldRequest(const core::WorldFacts& world)
 {
-  UpdateWorld srv;
+  UpdateWorld::Request request;
   for (const auto& b : world.bodies)
   {
     BodyFacts m;
@@ -59,12 +58,19 @@ void RosReasonerClient::updateWorld(const core::WorldFacts& world)
     m.half_z = b.half_z;
     m.mass = b.mass;
     m.anchored = b.anchored;
-    srv.request.bodies.push_back(m);
+    request.bodies.push_back(m);
   }
-  srv.request.goal_x = world.goal_x;
-  srv.request.goal_y = world.goal_y;
-  srv.request.friction = world.friction;
-  srv.request.gravity = world.gravity;
+  request.goal_x = world.goal_x;
+  request.goal_y = world.goal_y;
+  request.friction = world.friction;
+  request.gravity = world.gravity;
+  return request;
+}
+
+void RosReasonerClient::updateWorld(const core::WorldFacts& world)
+{
+  UpdateWorld srv;
+  srv.request = updateWorldRequest(world);
   call("update_world", srv);
 }
 

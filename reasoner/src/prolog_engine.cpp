@@ -38,11 +38,10 @@ std::string exceptionText(term_t exception)
   const StringBufferScope buffers;
   fid_t frame = PL_open_foreign_frame();
   term_t args = PL_new_term_refs(2);
-  PL_put_term(args, exception);
   std::string text = "unprintable Prolog exception";
   predicate_t message = PL_predicate("qs_message", 2, "query_server");
   char* chars = nullptr;
-  if (PL_call_predicate(nullptr, PL_Q_CATCH_EXCEPTION, message, args) &&
+  if (PL_put_term(args, exception) && PL_call_predicate(nullptr, PL_Q_CATCH_EXCEPTION, message, args) &&
       PL_get_chars(args + 1, &chars, CVT_ALL | CVT_WRITEQ | REP_UTF8 | BUF_STACK))
     text = chars;
   else if (PL_get_chars(exception, &chars, CVT_WRITEQ | REP_UTF8 | BUF_STACK))
@@ -56,10 +55,10 @@ void putArg(term_t t, const PrologArg& arg)
   switch (arg.kind)
   {
     case PrologArg::Kind::Atom:
-      PL_put_chars(t, PL_ATOM | REP_UTF8, arg.text.size(), arg.text.c_str());
-      break;
     case PrologArg::Kind::String:
-      PL_put_chars(t, PL_STRING | REP_UTF8, arg.text.size(), arg.text.c_str());
+      if (!PL_put_chars(t, (arg.kind == PrologArg::Kind::Atom ? PL_ATOM : PL_STRING) | REP_UTF8, arg.text.size(),
+                        arg.text.c_str()))
+        throw ReasonerError("cannot pass '" + arg.text.substr(0, 80) + "' to Prolog (not valid UTF-8?)");
       break;
     case PrologArg::Kind::Var:
       PL_put_variable(t);
@@ -111,7 +110,8 @@ PrologEngine& PrologEngine::instance()
 void PrologEngine::loadModule(const std::string& file)
 {
   callOnce("system", "use_module", 1, [&](term_t args) {
-    PL_put_chars(args, PL_ATOM | REP_UTF8, file.size(), file.c_str());
+    if (!PL_put_chars(args, PL_ATOM | REP_UTF8, file.size(), file.c_str()))
+      throw ReasonerError("cannot pass the file name '" + file + "' to Prolog");
   });
 }
 
@@ -121,7 +121,15 @@ void PrologEngine::callOnce(const std::string& module, const std::string& predic
   attachThread();
   fid_t frame = PL_open_foreign_frame();
   term_t args = PL_new_term_refs(arity);
-  build_args(args);
+  try
+  {
+    build_args(args);
+  }
+  catch (const ReasonerError&)
+  {
+    PL_discard_foreign_frame(frame);
+    throw;
+  }
   qid_t query = PL_open_query(nullptr, PL_Q_CATCH_EXCEPTION | PL_Q_EXT_STATUS, lookup(module, predicate, arity), args);
   const int status = PL_next_solution(query);
   std::string error;
@@ -143,8 +151,16 @@ std::vector<std::vector<PrologValue>> PrologEngine::solutions(const std::string&
   const int arity = static_cast<int>(args.size());
   fid_t frame = PL_open_foreign_frame();
   term_t terms = PL_new_term_refs(arity);
-  for (int i = 0; i < arity; ++i)
-    putArg(terms + i, args[static_cast<size_t>(i)]);
+  try
+  {
+    for (int i = 0; i < arity; ++i)
+      putArg(terms + i, args[static_cast<size_t>(i)]);
+  }
+  catch (const ReasonerError&)
+  {
+    PL_discard_foreign_frame(frame);
+    throw;
+  }
   qid_t query = PL_open_query(nullptr, PL_Q_CATCH_EXCEPTION | PL_Q_EXT_STATUS, lookup(module, predicate, arity), terms);
   std::vector<std::vector<PrologValue>> rows;
   std::string error;

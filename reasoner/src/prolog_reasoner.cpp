@@ -27,10 +27,21 @@ void requireFile(const std::string& file)
     throw ReasonerError("cannot read file '" + file + "'");
 }
 
+/** Throws when a term could not be built (Prolog's stacks are full). */
+void built(int ok)
+{
+  if (!ok)
+    throw ReasonerError("out of Prolog stack while building the world");
+}
+
 void putFloat(term_t t, double value)
 {
-  if (!PL_put_float(t, value))
-    throw ReasonerError("out of Prolog stack while building the world");
+  built(PL_put_float(t, value));
+}
+
+void putCompound(term_t t, const char* name, int arity, term_t args)
+{
+  built(PL_cons_functor_v(t, PL_new_functor(PL_new_atom(name), static_cast<size_t>(arity)), args));
 }
 
 /** Builds body(Name, pose(X, Y, Yaw), size(Hx, Hy, Hz), Mass, Anchored). */
@@ -43,15 +54,15 @@ void putBody(term_t t, const BodyFacts& body)
   putFloat(pose, body.x);
   putFloat(pose + 1, body.y);
   putFloat(pose + 2, body.yaw);
-  PL_cons_functor_v(a + 1, PL_new_functor(PL_new_atom("pose"), 3), pose);
+  putCompound(a + 1, "pose", 3, pose);
   term_t size = PL_new_term_refs(3);
   putFloat(size, body.half_x);
   putFloat(size + 1, body.half_y);
   putFloat(size + 2, body.half_z);
-  PL_cons_functor_v(a + 2, PL_new_functor(PL_new_atom("size"), 3), size);
+  putCompound(a + 2, "size", 3, size);
   putFloat(a + 3, body.mass);
-  PL_put_atom_chars(a + 4, body.anchored ? "true" : "false");
-  PL_cons_functor_v(t, PL_new_functor(PL_new_atom("body"), 5), a);
+  built(PL_put_atom_chars(a + 4, body.anchored ? "true" : "false"));
+  putCompound(t, "body", 5, a);
 }
 }  // namespace
 
@@ -81,24 +92,24 @@ void PrologReasoner::updateWorld(const WorldFacts& world)
 {
   engine_.callOnce("world_state", "replace_world", 1, [&](term_t args) {
     term_t list = PL_new_term_ref();
-    PL_put_nil(list);
+    built(PL_put_nil(list));
     term_t body = PL_new_term_ref();
     for (auto it = world.bodies.rbegin(); it != world.bodies.rend(); ++it)
     {
       putBody(body, *it);
-      PL_cons_list(list, body, list);
+      built(PL_cons_list(list, body, list));
     }
     term_t w = PL_new_term_refs(3);
-    PL_put_term(w, list);
+    built(PL_put_term(w, list));
     term_t goal = PL_new_term_refs(2);
     putFloat(goal, world.goal_x);
     putFloat(goal + 1, world.goal_y);
-    PL_cons_functor_v(w + 1, PL_new_functor(PL_new_atom("goal"), 2), goal);
+    putCompound(w + 1, "goal", 2, goal);
     term_t physics = PL_new_term_refs(2);
     putFloat(physics, world.friction);
     putFloat(physics + 1, world.gravity);
-    PL_cons_functor_v(w + 2, PL_new_functor(PL_new_atom("physics"), 2), physics);
-    PL_cons_functor_v(args, PL_new_functor(PL_new_atom("world"), 3), w);
+    putCompound(w + 2, "physics", 2, physics);
+    putCompound(args, "world", 3, w);
   });
 }
 

@@ -16,9 +16,10 @@ namespace ontological_planner::core
  * A reasoner round trip per propagation step would dominate planning, so answers are cached by the
  * discrete situation that determines them (which body overlaps which manipulation region of a
  * constraint-oriented body -- the only regions the rules consult --, which body overlaps the goal region);
- * the reasoner is asked again only when that situation changes. In Verify
- * mode the reasoner is asked every time, as Algorithm 1 does, and disagreements with the cache are
- * counted. Not thread-safe: one instantiator per planning thread.
+ * the reasoner is asked again only when that situation changes. In Verify mode the reasoner is asked
+ * every time, as Algorithm 1 does, and its answer is returned; where the cache holds an answer for the
+ * same situation, a disagreement is counted (Statistics::mismatches). Not thread-safe: one instantiator
+ * per planning thread.
  */
 class KnowledgeInstantiator
 {

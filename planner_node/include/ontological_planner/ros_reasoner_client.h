@@ -3,12 +3,16 @@
 
 #include "ontological_planner/reasoner.h"
 
+#include <ontological_planner/UpdateWorld.h>
 #include <ros/ros.h>
 
 #include <string>
 
 namespace ontological_planner
 {
+/** \brief The ~update_world request that tells a reasoner world. */
+UpdateWorld::Request updateWorldRequest(const core::WorldFacts& world);
+
 /**
  * \brief core::Reasoner over ROS: the typed services of a reasoner node.
  *
