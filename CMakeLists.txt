@@ -29,44 +29,50 @@ generate_messages(DEPENDENCIES std_msgs geometry_msgs nav_msgs)
 
 catkin_package(CATKIN_DEPENDS message_runtime roscpp std_msgs geometry_msgs nav_msgs visualization_msgs tf2_ros)
 
-# ---------------------------------------------------------------- reasoning (ROS-free)
+# ---------------------------------------------------------------- the core's reasoner interface (header-only)
+add_library(op_reasoner_interface INTERFACE)
+target_include_directories(op_reasoner_interface INTERFACE planner_node/core/include)
+
+# ---------------------------------------------------------------- in-process reasoner: Prolog (ROS-free)
 add_library(op_reasoning
   reasoner/src/prolog_engine.cpp
   reasoner/src/prolog_reasoner.cpp)
 target_include_directories(op_reasoning PUBLIC reasoner/include ${SWIPL_INCLUDE_DIRS})
 target_link_directories(op_reasoning PUBLIC ${SWIPL_LIBRARY_DIRS})
-target_link_libraries(op_reasoning PUBLIC ${SWIPL_LIBRARIES})
+target_link_libraries(op_reasoning PUBLIC op_reasoner_interface ${SWIPL_LIBRARIES})
 
 # ---------------------------------------------------------------- physics/knowledge/planning core (ROS-free)
 add_library(op_core
-  planner_node/src/scene.cpp
-  planner_node/src/planar_geometry.cpp
-  planner_node/src/abstract_knowledge.cpp
-  planner_node/src/knowledge_rules.cpp
-  planner_node/src/knowledge_instantiator.cpp
-  planner_node/src/physics_world.cpp
-  planner_node/src/world_state_space.cpp
-  planner_node/src/knowledge_propagator.cpp
-  planner_node/src/planning_setup.cpp
-  planner_node/src/knowledge_goal.cpp
-  planner_node/src/knowledge_control_sampler.cpp
-  planner_node/src/motion_planner.cpp)
-target_include_directories(op_core PUBLIC planner_node/include ${urdfdom_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS}
+  planner_node/core/src/scene.cpp
+  planner_node/core/src/planar_geometry.cpp
+  planner_node/core/src/abstract_knowledge.cpp
+  planner_node/core/src/knowledge_rules.cpp
+  planner_node/core/src/knowledge_instantiator.cpp
+  planner_node/core/src/physics_world.cpp
+  planner_node/core/src/world_state_space.cpp
+  planner_node/core/src/knowledge_propagator.cpp
+  planner_node/core/src/planning_setup.cpp
+  planner_node/core/src/push_guidance.cpp
+  planner_node/core/src/knowledge_goal.cpp
+  planner_node/core/src/knowledge_control_sampler.cpp
+  planner_node/core/src/motion_planner.cpp)
+target_include_directories(op_core PUBLIC planner_node/core/include ${urdfdom_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS}
   ${ODE_INCLUDE_DIRS} /usr/include/eigen3)
 target_compile_definitions(op_core PUBLIC ${ODE_CFLAGS_OTHER})
-target_link_libraries(op_core PUBLIC op_reasoning ${urdfdom_LIBRARIES} yaml-cpp ${OMPL_LIBRARIES} ${ODE_LIBRARIES})
+target_link_libraries(op_core PUBLIC op_reasoner_interface ${urdfdom_LIBRARIES} yaml-cpp ${OMPL_LIBRARIES} ${ODE_LIBRARIES})
 
-# ---------------------------------------------------------------- planner-side nodes
+# ---------------------------------------------------------------- planner-side ROS layer and nodes
 add_library(op_ros
-  planner_node/src/ros_reasoner_client.cpp)
-target_include_directories(op_ros PUBLIC ${catkin_INCLUDE_DIRS})
+  planner_node/ros/src/ros_reasoner_client.cpp)
+target_include_directories(op_ros PUBLIC planner_node/ros/include ${catkin_INCLUDE_DIRS})
 target_link_libraries(op_ros PUBLIC op_core ${catkin_LIBRARIES})
 add_dependencies(op_ros ${PROJECT_NAME}_generate_messages_cpp)
 
-add_executable(formulate_ontology planner_node/src/formulate_ontology_node.cpp)
+add_executable(formulate_ontology planner_node/ros/src/formulate_ontology_node.cpp)
 target_link_libraries(formulate_ontology op_ros)
 
-add_executable(planner_node planner_node/src/planner_node.cpp planner_node/src/planner_services.cpp)
+add_executable(planner_node planner_node/ros/src/planner_node.cpp planner_node/ros/src/planner_services.cpp)
+target_include_directories(planner_node PRIVATE reasoner/include)
 target_link_libraries(planner_node op_ros)
 
 # ---------------------------------------------------------------- reasoner node
@@ -84,11 +90,11 @@ add_dependencies(reasoner_benchmark ${PROJECT_NAME}_generate_messages_cpp)
 
 add_executable(propagation_benchmark test/benchmark/propagation_benchmark.cpp)
 target_include_directories(propagation_benchmark PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(propagation_benchmark op_core ${catkin_LIBRARIES})
+target_link_libraries(propagation_benchmark op_core op_reasoning ${catkin_LIBRARIES})
 
 add_executable(plan_once test/benchmark/plan_once.cpp)
 target_include_directories(plan_once PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(plan_once op_core ${catkin_LIBRARIES})
+target_link_libraries(plan_once op_core op_reasoning ${catkin_LIBRARIES})
 
 catkin_install_python(PROGRAMS scripts/query scripts/reasoner_soak
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -110,9 +116,10 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_scene op_core gtest_main)
   target_compile_definitions(test_scene PRIVATE SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
-  foreach(core_test test_physics test_knowledge_rules test_knowledge_instantiator test_motion_planner test_guidance)
+  foreach(core_test test_physics test_knowledge_rules test_knowledge_instantiator test_motion_planner test_guidance
+                    test_push_guidance)
     catkin_add_gtest(${core_test} test/${core_test}.cpp)
-    target_link_libraries(${core_test} op_core gtest_main)
+    target_link_libraries(${core_test} op_core op_reasoning gtest_main)
     target_compile_definitions(${core_test} PRIVATE SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   endforeach()
 

@@ -1,4 +1,4 @@
-// gtest (ROS-free): where the knowledge guidance leads the robot (KnowledgeGoal::heading, with its detour
+// gtest (ROS-free): where the knowledge guidance leads the robot (PushGuidance::heading through KnowledgeGoal, with its detour
 // round the body to push) and the control channel that follows it (KnowledgeControlSampler).
 #include "core_fixture.h"
 #include "ontological_planner/knowledge_control_sampler.h"

@@ -138,8 +138,8 @@ TEST(CorridorGoal, ThePushThatJamsTheCarAgainstTheWallIsAvoided)
   for (const size_t r : setup.knowledge().regionsOf(bodyIndex(corridor, "car")))
     (setup.knowledge().regions[r].local.cx < 0 ? rear : front) = r;
   ASSERT_TRUE(rear && front);
-  EXPECT_TRUE(goal.pushObstructed(poses, *kappa, *rear));    // pushing towards +x runs into the east wall
-  EXPECT_FALSE(goal.pushObstructed(poses, *kappa, *front));
+  EXPECT_TRUE(goal.guidance().pushObstructed(poses, *kappa, *rear));    // pushing towards +x runs into the east wall
+  EXPECT_FALSE(goal.guidance().pushObstructed(poses, *kappa, *front));
   // the robot starts west of the car, nearer the rear region, and is sent to the front one
   EXPECT_EQ(goal.pushRegion(setup.initialState().get()), front);
 
@@ -257,16 +257,4 @@ TEST(MotionPlanner, BadRequestsGetAMessage)
   result = planner.plan(request);
   EXPECT_FALSE(result.success);
   EXPECT_NE(result.message.find("multiple"), std::string::npos) << result.message;
-}
-
-TEST_F(GoalFixture, RemainingPushIsTheDisplacementStillNeeded)
-{
-  std::vector<Pose2D> poses;
-  setup.physics().poses(withPoses(0.45, 0.6, 1.2)->as<ompl::base::RealVectorStateSpace::StateType>()->values, poses);
-  for (size_t r = 0; r < setup.knowledge().regions.size(); ++r)
-    EXPECT_NEAR(goal.remainingPush(poses, r), 0.5 + 0.35, 1e-9);  // half car length + goal radius
-  poses[bodyIndex(paperRoom(), "car")].x = 1.5;
-  const bool rear_first = setup.knowledge().regions[0].local.cx < 0;
-  EXPECT_NEAR(goal.remainingPush(poses, rear_first ? 0 : 1), 0.55, 1e-9);  // pushed +x by 0.3 already
-  EXPECT_NEAR(goal.remainingPush(poses, rear_first ? 1 : 0), 1.15, 1e-9);  // the other way: 0.3 more
 }

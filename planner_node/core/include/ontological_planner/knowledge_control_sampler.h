@@ -12,8 +12,9 @@ namespace ontological_planner::core
  * heading_bias the robot's planar velocity follows KnowledgeGoal::heading (to the push region of the
  * body occupying the goal, along the push, then to the goal), spread by up to kSpread and at
  * kMinSpeedFraction to 1 of the robot's speed; otherwise, and whenever no state is given, it is drawn
- * uniformly from the control bounds as in the baseline. All five planners draw their controls from it
- * (KPIECE1 and PDST directly, RRT, SST and EST through their directed sampler).
+ * uniformly from the control bounds as in the baseline. KPIECE1 draws from it directly; PDST, RRT and EST
+ * through their directed control sampler, which passes the state; SST samples controls without a state,
+ * so it never gets guided controls.
  */
 class KnowledgeControlSampler : public ompl::control::ControlSampler
 {

@@ -1,6 +1,8 @@
 #ifndef ONTOLOGICAL_PLANNER_REASONER_H
 #define ONTOLOGICAL_PLANNER_REASONER_H
 
+#include "ontological_planner/planar_geometry.h"
+
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -45,12 +47,6 @@ struct ObjectAction
   std::string object, element, action;
 };
 
-/** \brief An oriented planar box: centre, yaw and half extents along its own axes. */
-struct PlanarBox
-{
-  double cx{0.0}, cy{0.0}, yaw{0.0}, hx{0.0}, hy{0.0};
-};
-
 /** \brief The manipulation region of a pushable element, in the frame of its object. */
 struct ManipulationRegion
 {
@@ -77,8 +73,9 @@ struct TaskKnowledge
 /**
  * \brief The knowledge-based reasoning engine as the planner sees it.
  *
- * Two implementations run the same Prolog predicates: PrologReasoner in process, and the
- * planner node's ROS client of the reasoner node. Every call throws ReasonerError on failure.
+ * The core's seam to the reasoner (header-only: whoever uses the core links no reasoner). Two
+ * implementations run the same Prolog predicates: PrologReasoner in process (library op_reasoning), and
+ * the planner node's ROS client of the reasoner node. Every call throws ReasonerError on failure.
  */
 class Reasoner
 {

@@ -45,11 +45,23 @@ double distanceToBox(const PlanarBox& box, double x, double y)
 }
 }  // namespace
 
-PlanarBox toWorld(const Pose2D& pose, const PlanarBox& local)
+std::array<double, 2> pointOf(const PlanarBox& box, double lx, double ly)
+{
+  const double c = std::cos(box.yaw), s = std::sin(box.yaw);
+  return {box.cx + c * lx - s * ly, box.cy + s * lx + c * ly};
+}
+
+std::array<double, 2> toLocal(const Pose2D& pose, double x, double y)
 {
   const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
-  return {pose.x + c * local.cx - s * local.cy, pose.y + s * local.cx + c * local.cy, pose.yaw + local.yaw, local.hx,
-          local.hy};
+  const double dx = x - pose.x, dy = y - pose.y;
+  return {c * dx + s * dy, -s * dx + c * dy};
+}
+
+PlanarBox toWorld(const Pose2D& pose, const PlanarBox& local)
+{
+  const auto [x, y] = pointOf({pose.x, pose.y, pose.yaw, 0.0, 0.0}, local.cx, local.cy);
+  return {x, y, pose.yaw + local.yaw, local.hx, local.hy};
 }
 
 bool boxesOverlap(const PlanarBox& a, const PlanarBox& b)

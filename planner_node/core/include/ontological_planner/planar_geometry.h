@@ -1,7 +1,7 @@
 #ifndef ONTOLOGICAL_PLANNER_PLANAR_GEOMETRY_H
 #define ONTOLOGICAL_PLANNER_PLANAR_GEOMETRY_H
 
-#include "ontological_planner/reasoner.h"
+#include <array>
 
 namespace ontological_planner::core
 {
@@ -10,6 +10,18 @@ struct Pose2D
 {
   double x{0.0}, y{0.0}, yaw{0.0};
 };
+
+/** \brief An oriented planar box: centre, yaw and half extents along its own axes. */
+struct PlanarBox
+{
+  double cx{0.0}, cy{0.0}, yaw{0.0}, hx{0.0}, hy{0.0};
+};
+
+/** \brief The world point of (lx, ly) given in the frame of box (its centre, turned by its yaw). */
+std::array<double, 2> pointOf(const PlanarBox& box, double lx, double ly);
+
+/** \brief The point (x, y) in the frame of a body at pose. */
+std::array<double, 2> toLocal(const Pose2D& pose, double x, double y);
 
 /** \brief Maps a box given in the frame of a body at pose to the world frame. */
 PlanarBox toWorld(const Pose2D& pose, const PlanarBox& local);
