@@ -20,7 +20,7 @@ pkg_check_modules(ODE REQUIRED ode)
 catkin_python_setup()
 
 add_message_files(DIRECTORY msg FILES
-  BodyFacts.msg ManipulationRegion.msg ObjectAction.msg ObjectClass.msg RegionValidity.msg)
+  BodyFacts.msg ManipulationRegion.msg ObjectAction.msg ObjectClass.msg RegionValidity.msg PlanBody.msg PlanRegion.msg)
 add_service_files(DIRECTORY srv FILES
   PrologQuery.srv PrologNextSolution.srv PrologFinish.srv
   ObjectClassification.srv ActionType.srv DetermineGoalRegion.srv ValidRegion.srv

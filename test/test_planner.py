@@ -59,6 +59,19 @@ class PlannerNode(unittest.TestCase):
         self.assertEqual([(p.pose.position.x, p.pose.position.y) for p in a.robot_path.poses],
                          [(p.pose.position.x, p.pose.position.y) for p in b.robot_path.poses])
 
+    def test_response_describes_the_start(self):
+        response = self.request("KPIECE1", 1)
+        self.assertEqual(sorted(b.name for b in response.bodies),
+                         ["car", "robot", "wall_east", "wall_north", "wall_south", "wall_west"])
+        car = [b for b in response.bodies if b.name == "car"][0]
+        self.assertEqual((car.shape, car.size_x, car.size_y, car.anchored), ("box", 1.0, 0.5, False))
+        self.assertTrue(all(b.anchored for b in response.bodies if b.name.startswith("wall")))
+        self.assertEqual((response.goal_x, response.goal_y, response.goal_radius), (GOAL_X, 0.6, GOAL_RADIUS))
+        regions = {(r.object, r.element): r for r in response.regions}
+        self.assertEqual(sorted(regions), [("car", "car_front"), ("car", "car_rear")])
+        self.assertTrue(all(r.valid for r in response.regions))
+        self.assertAlmostEqual(regions[("car", "car_rear")].cx, GOAL_X - CAR_HALF_LENGTH - 0.25)
+
     def test_bad_requests(self):
         for kwargs, expected in [({"planner": "AStar"}, "unknown planner 'AStar'"),
                                  ({"time_limit": 0.0}, "time_limit"),

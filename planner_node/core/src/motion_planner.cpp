@@ -85,80 +85,41 @@ ompl::base::PlannerPtr createPlanner(const std::string& name, const ompl::contro
   throw std::invalid_argument("unknown planner '" + name + "' (known: " + known + ")");
 }
 
+namespace
+{
+/** What is wrong with a request before anything is planned, if anything. */
+std::optional<std::string> requestProblem(const PlanRequest& request)
+{
+  if (!(request.time_limit > 0.0) || !std::isfinite(request.time_limit))
+    return "time_limit must be a positive number of seconds, got " + std::to_string(request.time_limit);
+  if (!(request.parameters.heading_bias >= 0.0 && request.parameters.heading_bias <= 1.0))
+    return "heading_bias must be a probability in [0, 1], got " + std::to_string(request.parameters.heading_bias);
+  return std::nullopt;
+}
+}  // namespace
+
 PlanResult MotionPlanner::plan(const PlanRequest& request)
 {
   PlanResult result;
-  if (!(request.time_limit > 0.0) || !std::isfinite(request.time_limit))
+  if (const auto problem = requestProblem(request))
   {
-    result.message = "time_limit must be a positive number of seconds, got " + std::to_string(request.time_limit);
-    return result;
-  }
-  if (!(request.parameters.heading_bias >= 0.0 && request.parameters.heading_bias <= 1.0))
-  {
-    result.message =
-        "heading_bias must be a probability in [0, 1], got " + std::to_string(request.parameters.heading_bias);
+    result.message = *problem;
     return result;
   }
   try
   {
     seedOmpl(request.seed);
-    PlanningSetup setup(scene_, reasoner_, optionsOf(request));
-    auto& ss = setup.simpleSetup();
-    const auto& si = setup.spaceInformation();
-    ss.setStartState(setup.initialState());
-    const auto goal = std::make_shared<KnowledgeGoal>(si, setup, request.seed);
-    ss.setGoal(goal);
-    if (setup.instantiator())
-    {
-      const KnowledgeGoal* guidance = goal.get();  // owned by the problem definition, which outlives the planner
-      const double speed = setup.knowledge().task.max_speed, bias = request.parameters.heading_bias;
-      si->getControlSpace()->setControlSamplerAllocator([guidance, speed, bias](const ompl::control::ControlSpace* cs) {
-        return std::make_shared<KnowledgeControlSampler>(cs, *guidance, speed, bias);
-      });
-    }
-    ss.setPlanner(createPlanner(request.planner, si, request.parameters));
-    // Algorithm 1 returns the first path to the goal: an infinite cost threshold stops SST there too
-    auto objective = std::make_shared<ompl::base::PathLengthOptimizationObjective>(si);
-    objective->setCostThreshold(ompl::base::Cost(std::numeric_limits<double>::infinity()));
-    ss.setOptimizationObjective(objective);
-    ss.setup();
-
+    PlanningSetup setup(scene_, reasoner_, optionsOf(request));  // lines 1-2: ReadTheWorld, FormulateOntology
+    describeStart(setup, result);
+    setUpProblem(setup, request);
     result.attempted = true;
-    const auto start = std::chrono::steady_clock::now();
-    const ompl::base::PlannerStatus status = ss.solve(terminationCondition(request));
-    result.planning_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const ompl::base::PlannerStatus status = growTree(setup, request, result);  // lines 3-10
     if (request.cancellation && request.cancellation->cancelled())
     {
       result.message = "stopped after " + std::to_string(result.planning_time) + " s: " + request.cancellation->reason();
       return result;
     }
-    result.exact = status == ompl::base::PlannerStatus::EXACT_SOLUTION;
-    if (setup.instantiator())
-      result.knowledge = setup.instantiator()->statistics();
-
-    ompl::base::PlannerData data(si);
-    ss.getPlannerData(data);
-    result.tree_states = data.numVertices();
-    const size_t robot = setup.knowledge().robot;
-    result.robot = robot;
-    std::vector<Pose2D> from, to;
-    for (unsigned int v = 0; v < data.numVertices(); ++v)
-    {
-      std::vector<unsigned int> edges;
-      data.getEdges(v, edges);
-      setup.physics().poses(stateValues(data.getVertex(v).getState()), from);
-      for (const unsigned int w : edges)
-      {
-        setup.physics().poses(stateValues(data.getVertex(w).getState()), to);
-        result.tree.emplace_back(from[robot], to[robot]);
-      }
-    }
-    const auto pdef = ss.getProblemDefinition();
-    if (pdef->hasSolution())
-    {
-      result.solution_difference = pdef->getSolutionDifference();
-      result.solution_length = ss.getSolutionPath().length();
-    }
+    readTree(setup, result);
     if (!result.exact)
     {
       result.message = status == ompl::base::PlannerStatus::APPROXIMATE_SOLUTION
@@ -166,7 +127,7 @@ PlanResult MotionPlanner::plan(const PlanRequest& request)
                            : "no solution within " + std::to_string(request.time_limit) + " s";
       return result;
     }
-    const std::string problem = resimulate(request, setup.knowledge(), ss.getSolutionPath(), result);
+    const std::string problem = resimulate(request, setup.knowledge(), setup.simpleSetup().getSolutionPath(), result);
     result.success = problem.empty();
     result.message = result.success ? "solved" : "solution rejected on re-simulation: " + problem;
   }
@@ -176,6 +137,85 @@ PlanResult MotionPlanner::plan(const PlanRequest& request)
     result.message = e.what();
   }
   return result;
+}
+
+void MotionPlanner::describeStart(const PlanningSetup& setup, PlanResult& result)
+{
+  const AbstractKnowledge& knowledge = setup.knowledge();
+  result.robot = knowledge.robot;
+  result.goal_radius = knowledge.task.goal_radius;
+  // the reasoner holds the start's world: FormulateOntology (and kappa of the start, with knowledge) sent it
+  const auto validity = reasoner_.regionValidity();
+  for (const auto& region : knowledge.regions)
+  {
+    const BodyModel& owner = scene_.bodies[region.body];
+    StartRegion start{owner.name, region.element, toWorld({owner.x, owner.y, owner.yaw}, region.local), false};
+    for (const auto& v : validity)
+      start.valid |= v.object == start.object && v.element == start.element && v.valid;
+    result.start_regions.push_back(start);
+  }
+}
+
+void MotionPlanner::setUpProblem(PlanningSetup& setup, const PlanRequest& request)
+{
+  auto& ss = setup.simpleSetup();
+  const auto& si = setup.spaceInformation();
+  ss.setStartState(setup.initialState());
+  const auto goal = std::make_shared<KnowledgeGoal>(si, setup, request.seed);
+  ss.setGoal(goal);
+  if (setup.instantiator())
+  {
+    const KnowledgeGoal* guidance = goal.get();  // owned by the problem definition, which outlives the planner
+    const double speed = setup.knowledge().task.max_speed, bias = request.parameters.heading_bias;
+    si->getControlSpace()->setControlSamplerAllocator([guidance, speed, bias](const ompl::control::ControlSpace* cs) {
+      return std::make_shared<KnowledgeControlSampler>(cs, *guidance, speed, bias);
+    });
+  }
+  ss.setPlanner(createPlanner(request.planner, si, request.parameters));
+  // Algorithm 1 returns the first path to the goal: an infinite cost threshold stops SST there too
+  auto objective = std::make_shared<ompl::base::PathLengthOptimizationObjective>(si);
+  objective->setCostThreshold(ompl::base::Cost(std::numeric_limits<double>::infinity()));
+  ss.setOptimizationObjective(objective);
+  ss.setup();
+}
+
+ompl::base::PlannerStatus MotionPlanner::growTree(PlanningSetup& setup, const PlanRequest& request,
+                                                  PlanResult& result)
+{
+  const auto start = std::chrono::steady_clock::now();
+  const ompl::base::PlannerStatus status = setup.simpleSetup().solve(terminationCondition(request));
+  result.planning_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.exact = status == ompl::base::PlannerStatus::EXACT_SOLUTION;
+  if (setup.instantiator())
+    result.knowledge = setup.instantiator()->statistics();
+  return status;
+}
+
+void MotionPlanner::readTree(PlanningSetup& setup, PlanResult& result)
+{
+  auto& ss = setup.simpleSetup();
+  ompl::base::PlannerData data(setup.spaceInformation());
+  ss.getPlannerData(data);
+  result.tree_states = data.numVertices();
+  const size_t robot = result.robot;
+  std::vector<Pose2D> from, to;
+  for (unsigned int v = 0; v < data.numVertices(); ++v)
+  {
+    std::vector<unsigned int> edges;
+    data.getEdges(v, edges);
+    setup.physics().poses(stateValues(data.getVertex(v).getState()), from);
+    for (const unsigned int w : edges)
+    {
+      setup.physics().poses(stateValues(data.getVertex(w).getState()), to);
+      result.tree.emplace_back(from[robot], to[robot]);
+    }
+  }
+  const auto pdef = ss.getProblemDefinition();
+  if (pdef->hasSolution())
+  {
+    result.solution_difference = pdef->getSolutionDifference();
+    result.solution_length = ss.getSolutionPath().length();
+  }
 }
 
 std::string MotionPlanner::resimulate(const PlanRequest& request, const AbstractKnowledge& knowledge,

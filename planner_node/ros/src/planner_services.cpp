@@ -56,6 +56,25 @@ std_msgs::ColorRGBA color(float r, float g, float b, float a)
   return c;
 }
 
+PlanBody planBody(const core::BodyModel& b)
+{
+  PlanBody m;
+  m.name = b.name;
+  m.shape = b.shape.type == core::Shape::Type::Sphere     ? "sphere"
+            : b.shape.type == core::Shape::Type::Cylinder ? "cylinder"
+                                                          : "box";
+  double hx, hy, hz;
+  b.shape.halfExtents(hx, hy, hz);
+  m.size_x = 2 * hx;
+  m.size_y = 2 * hy;
+  m.size_z = 2 * hz;
+  m.x = b.x;
+  m.y = b.y;
+  m.yaw = b.yaw;
+  m.anchored = b.anchored;
+  return m;
+}
+
 bool moved(const core::PlanResult& result, size_t body)
 {
   const auto& first = result.trajectory.front()[body];
@@ -193,17 +212,7 @@ core::PlanResult PlannerServices::watchingTheReasoner(core::PlanCancellation& ca
 
 void PlannerServices::publishPlan(const core::Scene& s, const core::PlanResult& result)
 {
-  try
-  {
-    std::vector<core::Pose2D> initial;
-    for (const auto& b : s.bodies)
-      initial.push_back({b.x, b.y, b.yaw});
-    publishMarkers(s, initial, &result);
-  }
-  catch (const std::exception& e)
-  {
-    ROS_WARN("planner: the plan's markers could not be drawn: %s", e.what());
-  }
+  publishPlanMarkers(s, result);
   if (result.success && replay_enabled_)
   {
     std::lock_guard<std::mutex> replay_lock(replay_mutex_);
@@ -234,6 +243,24 @@ void PlannerServices::fillResponse(const core::Scene& s, const core::PlanResult&
   res.tree_states = result.tree_states;
   res.reasoner_queries = static_cast<uint32_t>(result.knowledge.reasoner_queries);
   res.cache_hits = static_cast<uint32_t>(result.knowledge.cache_hits);
+  for (const auto& b : s.bodies)
+    res.bodies.push_back(planBody(b));
+  res.goal_x = s.goal_x;
+  res.goal_y = s.goal_y;
+  res.goal_radius = result.goal_radius;
+  for (const auto& r : result.start_regions)
+  {
+    PlanRegion m;
+    m.object = r.object;
+    m.element = r.element;
+    m.cx = r.world.cx;
+    m.cy = r.world.cy;
+    m.yaw = r.world.yaw;
+    m.hx = r.world.hx;
+    m.hy = r.world.hy;
+    m.valid = r.valid;
+    res.regions.push_back(m);
+  }
   for (const auto& [from, to] : result.tree)
   {
     res.tree_edges.push_back(point(from));
@@ -252,22 +279,23 @@ void PlannerServices::fillResponse(const core::Scene& s, const core::PlanResult&
     }
 }
 
-void PlannerServices::publishMarkers(const core::Scene& s, const std::vector<core::Pose2D>& poses,
-                                     const core::PlanResult* result)
+visualization_msgs::Marker PlannerServices::marker(const std::string& ns, int id, int type) const
+{
+  visualization_msgs::Marker m;
+  m.header.frame_id = frame_id_;
+  m.header.stamp = ros::Time::now();
+  m.ns = ns;
+  m.id = id;
+  m.type = type;
+  m.action = visualization_msgs::Marker::ADD;
+  m.pose.orientation.w = 1.0;
+  return m;
+}
+
+visualization_msgs::MarkerArray PlannerServices::bodyMarkers(const core::Scene& s,
+                                                             const std::vector<core::Pose2D>& poses) const
 {
   visualization_msgs::MarkerArray markers;
-  const ros::Time now = ros::Time::now();
-  auto marker = [&](const std::string& ns, int id, int type) {
-    visualization_msgs::Marker m;
-    m.header.frame_id = frame_id_;
-    m.header.stamp = now;
-    m.ns = ns;
-    m.id = id;
-    m.type = type;
-    m.action = visualization_msgs::Marker::ADD;
-    m.pose.orientation.w = 1.0;
-    return m;
-  };
   for (size_t i = 0; i < s.bodies.size(); ++i)
   {
     const auto& b = s.bodies[i];
@@ -287,54 +315,44 @@ void PlannerServices::publishMarkers(const core::Scene& s, const std::vector<cor
     m.text = b.name;
     markers.markers.push_back(m);
   }
-  if (!result)
-  {
-    markers_pub_.publish(markers);
-    return;
-  }
-  {
-    auto goal = marker("goal_region", 0, visualization_msgs::Marker::CYLINDER);
-    const auto task = reasoner_->taskKnowledge();
-    goal.pose.position.x = s.goal_x;
-    goal.pose.position.y = s.goal_y;
-    goal.scale.x = goal.scale.y = 2 * task.goal_radius;
-    goal.scale.z = 0.02;
-    goal.color = color(1.0f, 0.8f, 0.0f, 0.6f);
-    markers.markers.push_back(goal);
+  return markers;
+}
 
-    core::WorldFacts facts = s.initialWorldFacts();
-    reasoner_->updateWorld(facts);
-    const auto validity = reasoner_->regionValidity();
-    int id = 0;
-    for (const auto& region : reasoner_->manipulationRegions())
-    {
-      size_t body = 0;
-      while (body < s.bodies.size() && s.bodies[body].name != region.object)
-        ++body;
-      const core::PlanarBox w = core::toWorld(poses[body], region.local);
-      auto m = marker("manipulation_regions", id++, visualization_msgs::Marker::CUBE);
-      m.pose.position.x = w.cx;
-      m.pose.position.y = w.cy;
-      m.pose.orientation = yawQuaternion(w.yaw);
-      m.scale.x = 2 * w.hx;
-      m.scale.y = 2 * w.hy;
-      m.scale.z = 0.01;
-      bool valid = false;
-      for (const auto& v : validity)
-        valid |= v.object == region.object && v.element == region.element && v.valid;
-      m.color = valid ? color(0.1f, 0.8f, 0.1f, 0.5f) : color(0.9f, 0.1f, 0.1f, 0.5f);
-      markers.markers.push_back(m);
-    }
-    auto tree = marker("tree", 0, visualization_msgs::Marker::LINE_LIST);
-    tree.scale.x = 0.01;
-    tree.color = color(0.3f, 0.3f, 0.3f, 0.8f);
-    for (const auto& [from, to] : result->tree)
-    {
-      tree.points.push_back(point(from));
-      tree.points.push_back(point(to));
-    }
-    markers.markers.push_back(tree);
+void PlannerServices::publishPlanMarkers(const core::Scene& s, const core::PlanResult& result)
+{
+  std::vector<core::Pose2D> start;
+  for (const auto& b : s.bodies)
+    start.push_back({b.x, b.y, b.yaw});
+  auto markers = bodyMarkers(s, start);
+  auto goal = marker("goal_region", 0, visualization_msgs::Marker::CYLINDER);
+  goal.pose.position.x = s.goal_x;
+  goal.pose.position.y = s.goal_y;
+  goal.scale.x = goal.scale.y = 2 * result.goal_radius;
+  goal.scale.z = 0.02;
+  goal.color = color(1.0f, 0.8f, 0.0f, 0.6f);
+  markers.markers.push_back(goal);
+  int id = 0;
+  for (const auto& region : result.start_regions)
+  {
+    auto m = marker("manipulation_regions", id++, visualization_msgs::Marker::CUBE);
+    m.pose.position.x = region.world.cx;
+    m.pose.position.y = region.world.cy;
+    m.pose.orientation = yawQuaternion(region.world.yaw);
+    m.scale.x = 2 * region.world.hx;
+    m.scale.y = 2 * region.world.hy;
+    m.scale.z = 0.01;
+    m.color = region.valid ? color(0.1f, 0.8f, 0.1f, 0.5f) : color(0.9f, 0.1f, 0.1f, 0.5f);
+    markers.markers.push_back(m);
   }
+  auto tree = marker("tree", 0, visualization_msgs::Marker::LINE_LIST);
+  tree.scale.x = 0.01;
+  tree.color = color(0.3f, 0.3f, 0.3f, 0.8f);
+  for (const auto& [from, to] : result.tree)
+  {
+    tree.points.push_back(point(from));
+    tree.points.push_back(point(to));
+  }
+  markers.markers.push_back(tree);
   plan_markers_pub_.publish(markers);
   markers_pub_.publish(markers);
 }
@@ -360,7 +378,7 @@ void PlannerServices::replayStep(const ros::TimerEvent&)
     t.transform.rotation = yawQuaternion(poses[i].yaw);
     tf_.sendTransform(t);
   }
-  publishMarkers(*replay_scene_, poses, nullptr);
+  markers_pub_.publish(bodyMarkers(*replay_scene_, poses));
 }
 
 }  // namespace ontological_planner

@@ -6,6 +6,7 @@
 #include <ompl/base/Planner.h>
 
 #include <atomic>
+#include <optional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -63,6 +64,14 @@ struct PlanRequest
   std::shared_ptr<const PlanCancellation> cancellation;  ///< none: the plan runs to its time limit or solution
 };
 
+/** \brief A manipulation region as it stood at the start of a plan (for whoever draws the plan). */
+struct StartRegion
+{
+  std::string object, element;
+  PlanarBox world;   ///< in the scene frame, at the owner's start pose
+  bool valid{false};  ///< valid_region/3 of the start
+};
+
 /** \brief The outcome of Algorithm 1, with the re-simulated solution. */
 struct PlanResult
 {
@@ -79,6 +88,8 @@ struct PlanResult
   std::vector<std::vector<Pose2D>> trajectory;    ///< poses of all bodies (Scene::bodies order) per sample
   std::vector<std::pair<Pose2D, Pose2D>> tree;    ///< robot positions of each tree edge
   KnowledgeInstantiator::Statistics knowledge;    ///< reasoner traffic while planning (zeros in the baseline)
+  double goal_radius{0.0};                        ///< of the goal region (K)
+  std::vector<StartRegion> start_regions;         ///< the manipulation regions at the start (both modes)
 };
 
 /** \brief Names of the planners create() knows. */
@@ -102,6 +113,14 @@ public:
   PlanResult plan(const PlanRequest& request);
 
 private:
+  /** What the plan started from: the robot, the goal radius and the regions with their validity. */
+  void describeStart(const PlanningSetup& setup, PlanResult& result);
+  /** The OMPL problem: start, goal region (KnowledgeGoal), guided controls with knowledge, planner, objective. */
+  static void setUpProblem(PlanningSetup& setup, const PlanRequest& request);
+  /** Lets the planner grow its tree until a solution, the time limit or the cancellation; times it. */
+  static ompl::base::PlannerStatus growTree(PlanningSetup& setup, const PlanRequest& request, PlanResult& result);
+  /** The tree's size and robot edges, and the best path's goal distance and length. */
+  static void readTree(PlanningSetup& setup, PlanResult& result);
   /** Re-simulates controls from the start in a fresh world (same K); fills the trajectory; "" or what went wrong. */
   std::string resimulate(const PlanRequest& request, const AbstractKnowledge& knowledge,
                          const ompl::control::PathControl& path, PlanResult& result);

@@ -46,11 +46,15 @@ private:
   /** Runs plan while a thread checks the reasoner; cancels it when the reasoner is gone. */
   core::PlanResult watchingTheReasoner(core::PlanCancellation& cancellation,
                                        const std::function<core::PlanResult()>& plan);
-  /** Markers of the plan and the replay of its solution; a failure there is logged, not reported. */
+  /** Markers of the plan and the replay of its solution, from what the plan holds (no reasoner call). */
   void publishPlan(const core::Scene& scene, const core::PlanResult& result);
   const core::Scene& scene(const std::string& name);
   void fillResponse(const core::Scene& scene, const core::PlanResult& result, Plan::Response& res) const;
-  void publishMarkers(const core::Scene& scene, const std::vector<core::Pose2D>& poses, const core::PlanResult* result);
+  visualization_msgs::Marker marker(const std::string& ns, int id, int type) const;
+  /** The bodies at poses (Scene::bodies order). */
+  visualization_msgs::MarkerArray bodyMarkers(const core::Scene& scene, const std::vector<core::Pose2D>& poses) const;
+  /** ~plan_markers (and ~markers): bodies at the start, goal region, regions by validity at the start, tree. */
+  void publishPlanMarkers(const core::Scene& scene, const core::PlanResult& result);
   void replayStep(const ros::TimerEvent&);
 
   ros::NodeHandle nh_;
