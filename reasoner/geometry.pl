@@ -12,7 +12,8 @@ Boxes are oriented rectangles in the plane, written box(Cx, Cy, Yaw, Hx, Hy):
 centre, orientation (rad) and half extents along the box's own axes. Poses are
 pose(X, Y, Yaw). Overlap tests use the separating-axis theorem; touching
 boundaries count as overlap only when they interpenetrate by more than
-geometry_tolerance (1e-9 m), so that adjacent regions do not overlap.
+tolerance/1 (1e-9 m, the same as planar_geometry.cpp's), so that adjacent regions
+do not overlap.
 */
 
 tolerance(1.0e-9).

@@ -70,6 +70,29 @@ PhysicsWorld::PhysicsWorld(const Scene& scene, const AbstractKnowledge& knowledg
   , cfm_(scene.physics.cfm)
   , erp_(scene.physics.erp)
 {
+  createWorld();
+  offset_.assign(scene.bodies.size(), -1);
+  for (size_t i = 0; i < scene.bodies.size(); ++i)
+  {
+    const dGeomID geom = createBodyGeom(i);
+    if (scene.bodies[i].anchored)
+    {
+      bodies_.push_back(nullptr);
+      continue;
+    }
+    const dBodyID body = createDynamicBody(i, geom);
+    const auto regions = knowledge.regionsOf(i);
+    if (i != robot_ && knowledge.classes[i] == BodyClass::Constrained && !regions.empty())
+      constrainToSlide(i, body, knowledge.regions[regions.front()]);
+    else if (i == robot_)
+      driveRobot(body, knowledge.task.max_push_force);
+    else
+      letSlideFreely(i, body);
+  }
+}
+
+void PhysicsWorld::createWorld()
+{
   initOde();
   world_ = dWorldCreate();
   space_ = dHashSpaceCreate(nullptr);
@@ -78,63 +101,75 @@ PhysicsWorld::PhysicsWorld(const Scene& scene, const AbstractKnowledge& knowledg
   dWorldSetCFM(world_, cfm_);
   dWorldSetERP(world_, erp_);
   dWorldSetQuickStepNumIterations(world_, 20);
+}
 
-  const double friction = scene.physics.friction * scene.physics.gravity;
-  offset_.assign(scene.bodies.size(), -1);
-  for (size_t i = 0; i < scene.bodies.size(); ++i)
-  {
-    const BodyModel& model = scene.bodies[i];
-    dGeomID geom = createGeom(space_, model.shape);
-    dGeomSetData(geom, reinterpret_cast<void*>(i));
-    geoms_.push_back(geom);
-    dQuaternion q;
-    yawQuaternion(model.yaw, q);
-    if (model.anchored)
-    {
-      dGeomSetPosition(geom, model.x, model.y, 0.0);
-      dGeomSetQuaternion(geom, q);
-      bodies_.push_back(nullptr);
-      continue;
-    }
-    dBodyID body = dBodyCreate(world_);
-    setMass(body, model);
-    dBodySetPosition(body, model.x, model.y, 0.0);
-    dBodySetQuaternion(body, q);
-    dGeomSetBody(geom, body);
-    bodies_.push_back(body);
-    offset_[i] = static_cast<int>(13 * dynamic_.size());
-    dynamic_.push_back(i);
+dGeomID PhysicsWorld::createBodyGeom(size_t i)
+{
+  const BodyModel& model = scene_.bodies[i];
+  dGeomID geom = createGeom(space_, model.shape);
+  dGeomSetData(geom, reinterpret_cast<void*>(i));
+  geoms_.push_back(geom);
+  dQuaternion q;
+  yawQuaternion(model.yaw, q);
+  dGeomSetPosition(geom, model.x, model.y, 0.0);
+  dGeomSetQuaternion(geom, q);
+  return geom;
+}
 
-    const double slide_force = friction * model.mass;
-    const auto regions = knowledge.regionsOf(i);
-    if (i != robot_ && knowledge.classes[i] == BodyClass::Constrained && !regions.empty())
-    {
-      const double axis = model.yaw + knowledge.regions[regions.front()].local.yaw;
-      dJointID slider = dJointCreateSlider(world_, nullptr);
-      dJointAttach(slider, body, nullptr);
-      dJointSetSliderAxis(slider, std::cos(axis), std::sin(axis), 0.0);
-      dJointSetSliderParam(slider, dParamVel, 0.0);
-      dJointSetSliderParam(slider, dParamFMax, slide_force);
-      continue;
-    }
-    dJointID plane = dJointCreatePlane2D(world_, nullptr);
-    dJointAttach(plane, body, nullptr);
-    if (i == robot_)
-    {
-      robot_drive_ = plane;
-      dJointSetPlane2DXParam(plane, dParamFMax, knowledge.task.max_push_force);
-      dJointSetPlane2DYParam(plane, dParamFMax, knowledge.task.max_push_force);
-      dJointSetPlane2DAngleParam(plane, dParamFMax, 1e3);
-    }
-    else
-    {
-      double hx, hy, hz;
-      model.shape.halfExtents(hx, hy, hz);
-      dJointSetPlane2DXParam(plane, dParamFMax, slide_force);
-      dJointSetPlane2DYParam(plane, dParamFMax, slide_force);
-      dJointSetPlane2DAngleParam(plane, dParamFMax, slide_force * 0.5 * std::min(hx, hy));
-    }
-  }
+dBodyID PhysicsWorld::createDynamicBody(size_t i, dGeomID geom)
+{
+  const BodyModel& model = scene_.bodies[i];
+  dQuaternion q;
+  yawQuaternion(model.yaw, q);
+  dBodyID body = dBodyCreate(world_);
+  setMass(body, model);
+  dBodySetPosition(body, model.x, model.y, 0.0);
+  dBodySetQuaternion(body, q);
+  dGeomSetBody(geom, body);
+  bodies_.push_back(body);
+  offset_[i] = static_cast<int>(13 * dynamic_.size());
+  dynamic_.push_back(i);
+  return body;
+}
+
+double PhysicsWorld::slideForce(size_t i) const
+{
+  return scene_.physics.friction * scene_.physics.gravity * scene_.bodies[i].mass;
+}
+
+void PhysicsWorld::constrainToSlide(size_t i, dBodyID body, const RegionModel& pushable)
+{
+  // a constraint-oriented body rides a slider along the normal of its pushable parts
+  const double axis = scene_.bodies[i].yaw + pushable.local.yaw;
+  dJointID slider = dJointCreateSlider(world_, nullptr);
+  dJointAttach(slider, body, nullptr);
+  dJointSetSliderAxis(slider, std::cos(axis), std::sin(axis), 0.0);
+  dJointSetSliderParam(slider, dParamVel, 0.0);
+  dJointSetSliderParam(slider, dParamFMax, slideForce(i));
+}
+
+void PhysicsWorld::driveRobot(dBodyID body, double max_push_force)
+{
+  // the robot reaches its commanded planar velocity with at most its push force
+  dJointID plane = dJointCreatePlane2D(world_, nullptr);
+  dJointAttach(plane, body, nullptr);
+  robot_drive_ = plane;
+  dJointSetPlane2DXParam(plane, dParamFMax, max_push_force);
+  dJointSetPlane2DYParam(plane, dParamFMax, max_push_force);
+  dJointSetPlane2DAngleParam(plane, dParamFMax, 1e3);
+}
+
+void PhysicsWorld::letSlideFreely(size_t i, dBodyID body)
+{
+  // Coulomb floor friction: the planar joint's motors hold the body with at most mu * m * g
+  dJointID plane = dJointCreatePlane2D(world_, nullptr);
+  dJointAttach(plane, body, nullptr);
+  double hx, hy, hz;
+  scene_.bodies[i].shape.halfExtents(hx, hy, hz);
+  const double slide_force = slideForce(i);
+  dJointSetPlane2DXParam(plane, dParamFMax, slide_force);
+  dJointSetPlane2DYParam(plane, dParamFMax, slide_force);
+  dJointSetPlane2DAngleParam(plane, dParamFMax, slide_force * 0.5 * std::min(hx, hy));
 }
 
 PhysicsWorld::~PhysicsWorld()

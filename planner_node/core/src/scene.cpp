@@ -187,12 +187,13 @@ WorldFacts Scene::initialWorldFacts() const
   return facts;
 }
 
-Scene loadScene(const std::string& file)
+namespace
 {
-  YAML::Node root;
+YAML::Node readYaml(const std::string& file)
+{
   try
   {
-    root = YAML::LoadFile(file);
+    return YAML::LoadFile(file);
   }
   catch (const YAML::BadFile&)
   {
@@ -202,13 +203,10 @@ Scene loadScene(const std::string& file)
   {
     fail(file, "line " + std::to_string(e.mark.line + 1), std::string("YAML syntax error: ") + e.msg);
   }
-  Scene scene;
-  scene.directory = directoryOf(file);
-  scene.name = required<std::string>(root, "name", file, "scene");
-  scene.owl_file = scene.directory + "/" + required<std::string>(root, "ontology", file, "scene");
-  if (!std::ifstream(scene.owl_file).good())
-    fail(file, "ontology", "OWL file '" + scene.owl_file + "' not found");
+}
 
+void readBounds(const YAML::Node& root, const std::string& file, Scene& scene)
+{
   const YAML::Node bounds = root["bounds"];
   if (!bounds)
     fail(file, "scene", "missing 'bounds'");
@@ -220,28 +218,42 @@ Scene loadScene(const std::string& file)
   scene.x_max = xs[1];
   scene.y_min = ys[0];
   scene.y_max = ys[1];
+}
 
-  if (const YAML::Node physics = root["physics"])
-  {
-    scene.physics.friction = required<double>(physics, "friction", file, "physics");
-    scene.physics.gravity = required<double>(physics, "gravity", file, "physics");
-    scene.physics.step = required<double>(physics, "step", file, "physics");
-    scene.physics.cfm = required<double>(physics, "cfm", file, "physics");
-    scene.physics.erp = required<double>(physics, "erp", file, "physics");
-    const auto& p = scene.physics;
-    if (!allFinite({p.friction, p.gravity, p.step, p.cfm, p.erp}) || !(p.friction >= 0) || !(p.gravity > 0) ||
-        !(p.step > 0) || !(p.cfm >= 0) || !(p.erp > 0 && p.erp <= 1))
-      fail(file, "physics", "friction >= 0, gravity > 0, step > 0, cfm >= 0 and 0 < erp <= 1 expected");
-  }
+bool inBounds(const Scene& scene, double x, double y)
+{
+  return x >= scene.x_min && x <= scene.x_max && y >= scene.y_min && y <= scene.y_max;
+}
+
+void readPhysics(const YAML::Node& root, const std::string& file, Scene& scene)
+{
+  const YAML::Node physics = root["physics"];
+  if (!physics)
+    return;
+  auto& p = scene.physics;
+  p.friction = required<double>(physics, "friction", file, "physics");
+  p.gravity = required<double>(physics, "gravity", file, "physics");
+  p.step = required<double>(physics, "step", file, "physics");
+  p.cfm = required<double>(physics, "cfm", file, "physics");
+  p.erp = required<double>(physics, "erp", file, "physics");
+  if (!allFinite({p.friction, p.gravity, p.step, p.cfm, p.erp}) || !(p.friction >= 0) || !(p.gravity > 0) ||
+      !(p.step > 0) || !(p.cfm >= 0) || !(p.erp > 0 && p.erp <= 1))
+    fail(file, "physics", "friction >= 0, gravity > 0, step > 0, cfm >= 0 and 0 < erp <= 1 expected");
+}
+
+void readGoal(const YAML::Node& root, const std::string& file, Scene& scene)
+{
   const auto goal = required<std::vector<double>>(root, "goal", file, "scene");
   if (goal.size() != 2 || !allFinite(goal))
     fail(file, "goal", "must be [x, y] of finite numbers");
   scene.goal_x = goal[0];
   scene.goal_y = goal[1];
-  if (!(scene.goal_x >= scene.x_min && scene.goal_x <= scene.x_max && scene.goal_y >= scene.y_min &&
-        scene.goal_y <= scene.y_max))
+  if (!inBounds(scene, scene.goal_x, scene.goal_y))
     fail(file, "goal", "outside the world bounds");
+}
 
+void readBodies(const YAML::Node& root, const std::string& file, Scene& scene)
+{
   const YAML::Node bodies = root["bodies"];
   if (!bodies || !bodies.IsSequence() || bodies.size() == 0)
     fail(file, "scene", "'bodies' must be a non-empty list");
@@ -256,11 +268,27 @@ Scene loadScene(const std::string& file)
       fail(file, named, "appears twice");
     body.urdf_file = scene.directory + "/" + required<std::string>(bodies[i], "urdf", file, named);
     readPose(bodies[i], file, named, body);
-    if (!(body.x >= scene.x_min && body.x <= scene.x_max && body.y >= scene.y_min && body.y <= scene.y_max))
+    if (!inBounds(scene, body.x, body.y))
       fail(file, named, "pose outside the world bounds");
     readUrdf(body.urdf_file, body);
     scene.bodies.push_back(body);
   }
+}
+}  // namespace
+
+Scene loadScene(const std::string& file)
+{
+  const YAML::Node root = readYaml(file);
+  Scene scene;
+  scene.directory = directoryOf(file);
+  scene.name = required<std::string>(root, "name", file, "scene");
+  scene.owl_file = scene.directory + "/" + required<std::string>(root, "ontology", file, "scene");
+  if (!std::ifstream(scene.owl_file).good())
+    fail(file, "ontology", "OWL file '" + scene.owl_file + "' not found");
+  readBounds(root, file, scene);
+  readPhysics(root, file, scene);
+  readGoal(root, file, scene);
+  readBodies(root, file, scene);
   return scene;
 }
 

@@ -63,6 +63,20 @@ public:
   size_t robot() const { return robot_; }
 
 private:
+  /** The ODE world: no gravity (planar), the scene's CFM and ERP, 20 QuickStep iterations. */
+  void createWorld();
+  /** The collision geometry of body i at its start pose. */
+  dGeomID createBodyGeom(size_t i);
+  /** The rigid body of a non-anchored body i, attached to its geometry. */
+  dBodyID createDynamicBody(size_t i, dGeomID geom);
+  /** mu * m * g of body i: what the floor's friction can hold. */
+  double slideForce(size_t i) const;
+  /** A constraint-oriented body: a slider along the face normal of a pushable part, braked by friction. */
+  void constrainToSlide(size_t i, dBodyID body, const RegionModel& pushable);
+  /** The robot: planar motors that reach the commanded velocity with at most max_push_force. */
+  void driveRobot(dBodyID body, double max_push_force);
+  /** A free body: planar motors braked by the floor's friction. */
+  void letSlideFreely(size_t i, dBodyID body);
   /** Collects the broad phase's candidate pairs into near_pairs_, as body indices, lower first. */
   static void nearCallback(void* self, dGeomID a, dGeomID b);
   void collide(dGeomID a, dGeomID b);
