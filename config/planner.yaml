@@ -1,7 +1,11 @@
-# Parameters of the control planners (all five: KPIECE1, RRT, PDST, SST, EST).
-goal_bias: 0.05          # probability of expanding towards the goal
-heading_bias: 0.6        # with knowledge: probability that a control follows the guidance (push region, push, goal)
-propagation_step: 0.05   # s per propagation step (a multiple of the scene's physics step)
-min_control_steps: 1     # shortest control duration, in propagation steps
-max_control_steps: 20    # longest control duration, in propagation steps
-projection_cell: 0.25    # m, cell of the projection (robot position; with knowledge also the push) for KPIECE1, PDST, EST
+# Overrides of the planner node's parameters (launch/planner.launch loads this file). Empty: every default of
+# core::PlannerParameters (planning_setup.h, the one place of the defaults) holds. The keys:
+#   goal_bias          probability of expanding towards the goal (all five planners)
+#   heading_bias       with knowledge: probability that a control follows the guidance (push region, push, goal)
+#   heading_spread     rad, largest deviation of a guided control from the heading
+#   propagation_step   s per propagation step (a multiple of the scene's physics step)
+#   min_control_steps  shortest control duration, in propagation steps
+#   max_control_steps  longest control duration, in propagation steps
+#   projection_cell    m, cell of the projection (robot position; with knowledge also the push) for KPIECE1, PDST, EST
+#   ompl_parameters    OMPL parameters of the planner by name, e.g. {range: "0.5"} (a request may add more)
+{}

@@ -127,8 +127,9 @@ TEST(KnowledgeControlSampler, FollowsTheHeadingAsOftenAsItsBiasSays)
   const auto start = g.setup.initialState();
   const auto heading = *g.goal.heading(start.get());
   ompl::control::Control* control = space->allocControl();
+  const double spread = PlannerParameters().heading_spread;
   const auto fraction_following = [&](double bias, bool with_state) {
-    KnowledgeControlSampler sampler(space.get(), g.goal, speed, bias);
+    KnowledgeControlSampler sampler(space.get(), g.goal, speed, bias, spread);
     int following = 0;
     for (int i = 0; i < 1000; ++i)
     {
@@ -138,7 +139,7 @@ TEST(KnowledgeControlSampler, FollowsTheHeadingAsOftenAsItsBiasSays)
         sampler.sample(control);
       const double* u = control->as<ompl::control::RealVectorControlSpace::ControlType>()->values;
       const double norm = std::hypot(u[0], u[1]);
-      if (angleBetween(u[0], u[1], heading[0], heading[1]) <= KnowledgeControlSampler::kSpread + 1e-9 &&
+      if (angleBetween(u[0], u[1], heading[0], heading[1]) <= spread + 1e-9 &&
           norm >= KnowledgeControlSampler::kMinSpeedFraction * speed - 1e-9 && norm <= speed + 1e-9)
         ++following;
     }

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 using namespace test_support;
 
 namespace
@@ -257,4 +259,45 @@ TEST(MotionPlanner, BadRequestsGetAMessage)
   result = planner.plan(request);
   EXPECT_FALSE(result.success);
   EXPECT_NE(result.message.find("multiple"), std::string::npos) << result.message;
+}
+
+TEST(MotionPlanner, SeedZeroIsRefused)
+{
+  MotionPlanner planner(paperRoom(), reasoner());
+  PlanRequest request;
+  request.seed = 0;
+  const auto result = planner.plan(request);
+  EXPECT_FALSE(result.attempted);
+  EXPECT_NE(result.message.find("seed must be at least 1"), std::string::npos) << result.message;
+}
+
+TEST(MotionPlanner, OmplParametersAreSetByName)
+{
+  MotionPlanner planner(paperRoom(), reasoner());
+  PlanRequest request;
+  request.parameters.ompl_parameters = {{"border_fraction", "0.5"}};
+  const auto tuned = planner.plan(request);
+  EXPECT_TRUE(tuned.success) << tuned.message;
+  request.parameters.ompl_parameters = {{"no_such_parameter", "1"}};
+  const auto refused = planner.plan(request);
+  EXPECT_FALSE(refused.success);
+  EXPECT_NE(refused.message.find("KPIECE1 refuses parameter 'no_such_parameter'"), std::string::npos)
+      << refused.message;
+  EXPECT_NE(refused.message.find("border_fraction"), std::string::npos) << refused.message;  // lists the known ones
+}
+
+TEST(MotionPlanner, ThePlanDescribesItsStart)
+{
+  MotionPlanner planner(paperRoom(), reasoner());
+  PlanRequest request;
+  request.use_knowledge = false;
+  const auto result = planner.plan(request);
+  EXPECT_DOUBLE_EQ(result.goal_radius, 0.35);
+  ASSERT_EQ(result.start_regions.size(), 2u);  // the car's front and rear
+  for (const auto& region : result.start_regions)
+  {
+    EXPECT_EQ(region.object, "car");
+    EXPECT_TRUE(region.valid) << region.element;
+    EXPECT_NEAR(std::abs(region.world.cx - 1.2), 0.5 + 0.25, 1e-9) << region.element;  // half length + half depth
+  }
 }

@@ -27,7 +27,8 @@ class ReasonerFuzz(unittest.TestCase):
 
     def test_fuzz_neither_kills_nor_hangs_nor_rewrites(self):
         limit = rospy.get_param("/reasoner/query_time_limit")
-        run = FuzzRun("/reasoner", seed=7, time_limit=limit)
+        run = FuzzRun("/reasoner", seed=7)
+        self.assertEqual(run.time_limit, limit)
         occupants = run.goal_occupants()
         self.assertEqual(occupants, ["car"])
         rss_before = resident_kb(run.pid)

@@ -60,6 +60,13 @@ TEST(Scene, UnreadableGeometryNamed)
   for (const char* part : {"car_cone.urdf", "<collision> geometry could not be read"})
     expectContains(errorOf("unrecognised_geometry.yaml"), part);
 }
+TEST(Scene, PhysicsDefaultsHoldUnlessGiven)
+{
+  const Scene scene = loadScene(kSource + "/scenes/paper_room/scene.yaml");
+  EXPECT_DOUBLE_EQ(scene.physics.contact_friction, PhysicsSettings().contact_friction);
+  EXPECT_EQ(scene.physics.solver_iterations, PhysicsSettings().solver_iterations);
+  expectContains(errorOf("bad_solver_iterations.yaml"), "physics: friction >= 0");
+}
 TEST(Scene, YamlSyntaxError) { expectContains(errorOf("syntax_error.yaml"), "YAML syntax error"); }
 TEST(Scene, MissingOwl) { expectContains(errorOf("missing_owl.yaml"), "nowhere.owl"); }
 TEST(Scene, DuplicateBody) { expectContains(errorOf("duplicate_body.yaml"), "body 'wall_north': appears twice"); }

@@ -138,9 +138,8 @@ def node_pid(node, caller):
 class FuzzRun:
     """Sends fuzzed queries to a reasoner node and keeps the figures."""
 
-    def __init__(self, node="/reasoner", seed=1, time_limit=1.0, caller=None):
+    def __init__(self, node="/reasoner", seed=1, caller=None):
         self.node = node
-        self.time_limit = time_limit
         self.fuzzer = QueryFuzzer(seed)
         self.caller = caller or rospy.get_name()
         for name in ("query", "next_solution", "finish", "determine_goal_region"):
@@ -150,6 +149,7 @@ class FuzzRun:
         self.finish = rospy.ServiceProxy(node + "/finish", PrologFinish, persistent=True)
         self.goal_region = rospy.ServiceProxy(node + "/determine_goal_region", DetermineGoalRegion)
         self.pid = node_pid(node, self.caller)
+        self.time_limit = self.node_time_limit()
         self.counts = {"queries": 0, "answered": 0, "refused": 0, "failed": 0, "crashes": 0, "hangs": 0}
         self.slowest = (0.0, "")
         self.hang_examples = []
@@ -210,6 +210,13 @@ class FuzzRun:
 
     def goal_occupants(self):
         return list(self.goal_region().objects)
+
+    def node_time_limit(self):
+        """The node's query time limit, as it reports it for a runaway query (s)."""
+        self.open(mode=PrologQueryRequest.INCREMENTAL, id="limit-probe", query="repeat, fail")
+        answer = self.next(id="limit-probe").solution
+        self.finish(id="limit-probe")
+        return float(answer.split("time limit of ")[1].split(" s")[0])
 
     def limit_holds(self):
         """Whether a runaway query is still stopped at this run's time limit (no query reconfigured it)."""

@@ -7,12 +7,13 @@
 namespace ontological_planner::core
 {
 KnowledgeControlSampler::KnowledgeControlSampler(const ompl::control::ControlSpace* space, const KnowledgeGoal& goal,
-                                                 double max_speed, double heading_bias)
+                                                 double max_speed, double heading_bias, double heading_spread)
   : ompl::control::ControlSampler(space)
   , uniform_(space->allocDefaultControlSampler())
   , goal_(goal)
   , max_speed_(max_speed)
   , heading_bias_(heading_bias)
+  , heading_spread_(heading_spread)
 {
 }
 
@@ -34,7 +35,7 @@ void KnowledgeControlSampler::sample(ompl::control::Control* control, const ompl
     uniform_->sample(control);
     return;
   }
-  const double turn = rng_.uniformReal(-kSpread, kSpread);
+  const double turn = rng_.uniformReal(-heading_spread_, heading_spread_);
   const double speed = max_speed_ * rng_.uniformReal(kMinSpeedFraction, 1.0);
   const double c = std::cos(turn), s = std::sin(turn);
   double* u = control->as<ompl::control::RealVectorControlSpace::ControlType>()->values;

@@ -24,10 +24,7 @@ PlanningOptions optionsOf(const PlanRequest& request)
 {
   PlanningOptions options;
   options.use_knowledge = request.use_knowledge;
-  options.propagation_step = request.parameters.propagation_step;
-  options.min_control_steps = request.parameters.min_control_steps;
-  options.max_control_steps = request.parameters.max_control_steps;
-  options.projection_cell = request.parameters.projection_cell;
+  options.parameters = request.parameters;
   return options;
 }
 
@@ -36,7 +33,7 @@ void seedOmpl(unsigned int seed)
 {
   const auto level = ompl::msg::getLogLevel();
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-  ompl::RNG::setSeed(seed == 0 ? 1 : seed);
+  ompl::RNG::setSeed(seed);
   ompl::msg::setLogLevel(level);
 }
 
@@ -69,20 +66,36 @@ const std::vector<std::string>& plannerNames()
 ompl::base::PlannerPtr createPlanner(const std::string& name, const ompl::control::SpaceInformationPtr& si,
                                      const PlannerParameters& p)
 {
+  ompl::base::PlannerPtr planner;
   if (name == "KPIECE1")
-    return withGoalBias<ompl::control::KPIECE1>(si, p.goal_bias);
-  if (name == "RRT")
-    return withGoalBias<ompl::control::RRT>(si, p.goal_bias);
-  if (name == "PDST")
-    return withGoalBias<ompl::control::PDST>(si, p.goal_bias);
-  if (name == "SST")
-    return withGoalBias<ompl::control::SST>(si, p.goal_bias);
-  if (name == "EST")
-    return withGoalBias<ompl::control::EST>(si, p.goal_bias);
-  std::string known;
-  for (const auto& n : plannerNames())
-    known += (known.empty() ? "" : ", ") + n;
-  throw std::invalid_argument("unknown planner '" + name + "' (known: " + known + ")");
+    planner = withGoalBias<ompl::control::KPIECE1>(si, p.goal_bias);
+  else if (name == "RRT")
+    planner = withGoalBias<ompl::control::RRT>(si, p.goal_bias);
+  else if (name == "PDST")
+    planner = withGoalBias<ompl::control::PDST>(si, p.goal_bias);
+  else if (name == "SST")
+    planner = withGoalBias<ompl::control::SST>(si, p.goal_bias);
+  else if (name == "EST")
+    planner = withGoalBias<ompl::control::EST>(si, p.goal_bias);
+  else
+  {
+    std::string known;
+    for (const auto& n : plannerNames())
+      known += (known.empty() ? "" : ", ") + n;
+    throw std::invalid_argument("unknown planner '" + name + "' (known: " + known + ")");
+  }
+  for (const auto& [key, value] : p.ompl_parameters)
+    if (!planner->params().setParam(key, value))
+    {
+      std::vector<std::string> names;
+      planner->params().getParamNames(names);
+      std::string known;
+      for (const auto& n : names)
+        known += (known.empty() ? "" : ", ") + n;
+      throw std::invalid_argument(name + " refuses parameter '" + key + "' = '" + value + "' (its parameters: " +
+                                  known + ")");
+    }
+  return planner;
 }
 
 namespace
@@ -94,6 +107,10 @@ std::optional<std::string> requestProblem(const PlanRequest& request)
     return "time_limit must be a positive number of seconds, got " + std::to_string(request.time_limit);
   if (!(request.parameters.heading_bias >= 0.0 && request.parameters.heading_bias <= 1.0))
     return "heading_bias must be a probability in [0, 1], got " + std::to_string(request.parameters.heading_bias);
+  if (!(request.parameters.heading_spread >= 0.0 && request.parameters.heading_spread <= M_PI))
+    return "heading_spread must be an angle in [0, pi] rad, got " + std::to_string(request.parameters.heading_spread);
+  if (request.seed == 0)
+    return "seed must be at least 1 (OMPL cannot be seeded with 0)";
   return std::nullopt;
 }
 }  // namespace
@@ -167,9 +184,11 @@ void MotionPlanner::setUpProblem(PlanningSetup& setup, const PlanRequest& reques
   {
     const KnowledgeGoal* guidance = goal.get();  // owned by the problem definition, which outlives the planner
     const double speed = setup.knowledge().task.max_speed, bias = request.parameters.heading_bias;
-    si->getControlSpace()->setControlSamplerAllocator([guidance, speed, bias](const ompl::control::ControlSpace* cs) {
-      return std::make_shared<KnowledgeControlSampler>(cs, *guidance, speed, bias);
-    });
+    const double spread = request.parameters.heading_spread;
+    si->getControlSpace()->setControlSamplerAllocator(
+        [guidance, speed, bias, spread](const ompl::control::ControlSpace* cs) {
+          return std::make_shared<KnowledgeControlSampler>(cs, *guidance, speed, bias, spread);
+        });
   }
   ss.setPlanner(createPlanner(request.planner, si, request.parameters));
   // Algorithm 1 returns the first path to the goal: an infinite cost threshold stops SST there too

@@ -9,7 +9,6 @@ namespace ontological_planner::core
 namespace
 {
 constexpr int kMaxContacts = 4;
-constexpr double kBodyFriction = 0.3;  // body-body contact friction
 
 void initOde()
 {
@@ -100,7 +99,7 @@ void PhysicsWorld::createWorld()
   dWorldSetGravity(world_, 0, 0, 0);  // planar: floor friction is modelled by joint motors
   dWorldSetCFM(world_, cfm_);
   dWorldSetERP(world_, erp_);
-  dWorldSetQuickStepNumIterations(world_, 20);
+  dWorldSetQuickStepNumIterations(world_, scene_.physics.solver_iterations);
 }
 
 dGeomID PhysicsWorld::createBodyGeom(size_t i)
@@ -156,7 +155,7 @@ void PhysicsWorld::driveRobot(dBodyID body, double max_push_force)
   robot_drive_ = plane;
   dJointSetPlane2DXParam(plane, dParamFMax, max_push_force);
   dJointSetPlane2DYParam(plane, dParamFMax, max_push_force);
-  dJointSetPlane2DAngleParam(plane, dParamFMax, 1e3);
+  dJointSetPlane2DAngleParam(plane, dParamFMax, scene_.physics.robot_turn_torque);
 }
 
 void PhysicsWorld::letSlideFreely(size_t i, dBodyID body)
@@ -305,7 +304,7 @@ void PhysicsWorld::collide(dGeomID a, dGeomID b)
   for (int k = 0; k < n; ++k)
   {
     contact[k].surface.mode = dContactSoftCFM | dContactSoftERP | dContactApprox1;
-    contact[k].surface.mu = kBodyFriction;
+    contact[k].surface.mu = scene_.physics.contact_friction;
     contact[k].surface.soft_cfm = cfm_;
     contact[k].surface.soft_erp = erp_;
     dJointID joint = dJointCreateContact(world_, contacts_, &contact[k]);

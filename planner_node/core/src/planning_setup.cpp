@@ -26,7 +26,7 @@ PlanningSetup::PlanningSetup(const Scene& scene, Reasoner& reasoner, const Plann
     physics_->poses(physics_->initialState().data(), poses);
     body_to_push = constrainedGoalOccupant(knowledge_, *instantiator_->instantiate(poses));
   }
-  space_ = std::make_shared<WorldStateSpace>(*physics_, scene, knowledge_.task.max_speed, options.projection_cell,
+  space_ = std::make_shared<WorldStateSpace>(*physics_, scene, knowledge_.task.max_speed, options.parameters.projection_cell,
                                              body_to_push);
   auto controls = std::make_shared<ompl::control::RealVectorControlSpace>(space_, 2);
   ompl::base::RealVectorBounds bounds(2);
@@ -35,12 +35,12 @@ PlanningSetup::PlanningSetup(const Scene& scene, Reasoner& reasoner, const Plann
   controls->setBounds(bounds);
   setup_ = std::make_unique<ompl::control::SimpleSetup>(controls);
   const auto& si = setup_->getSpaceInformation();
-  const double ratio = options.propagation_step / scene.physics.step;
+  const double ratio = options.parameters.propagation_step / scene.physics.step;
   if (ratio < 1.0 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-6)
-    throw SceneError(scene.name + ": propagation step " + std::to_string(options.propagation_step) +
+    throw SceneError(scene.name + ": propagation step " + std::to_string(options.parameters.propagation_step) +
                      " s is not a multiple of the physics step " + std::to_string(scene.physics.step) + " s");
-  si->setPropagationStepSize(options.propagation_step);
-  si->setMinMaxControlDuration(options.min_control_steps, options.max_control_steps);
+  si->setPropagationStepSize(options.parameters.propagation_step);
+  si->setMinMaxControlDuration(options.parameters.min_control_steps, options.parameters.max_control_steps);
   propagator_ = std::make_shared<KnowledgePropagator>(si, *physics_, scene, knowledge_, instantiator_.get());
   setup_->setStatePropagator(propagator_);
   setup_->setStateValidityChecker(std::make_shared<ContactValidityChecker>(si, space_->flagIndex()));

@@ -231,14 +231,20 @@ void readPhysics(const YAML::Node& root, const std::string& file, Scene& scene)
   if (!physics)
     return;
   auto& p = scene.physics;
-  p.friction = required<double>(physics, "friction", file, "physics");
-  p.gravity = required<double>(physics, "gravity", file, "physics");
-  p.step = required<double>(physics, "step", file, "physics");
-  p.cfm = required<double>(physics, "cfm", file, "physics");
-  p.erp = required<double>(physics, "erp", file, "physics");
-  if (!allFinite({p.friction, p.gravity, p.step, p.cfm, p.erp}) || !(p.friction >= 0) || !(p.gravity > 0) ||
-      !(p.step > 0) || !(p.cfm >= 0) || !(p.erp > 0 && p.erp <= 1))
-    fail(file, "physics", "friction >= 0, gravity > 0, step > 0, cfm >= 0 and 0 < erp <= 1 expected");
+  for (const auto& [key, value] : {std::pair<const char*, double*>{"friction", &p.friction}, {"gravity", &p.gravity},
+                                   {"step", &p.step}, {"cfm", &p.cfm}, {"erp", &p.erp},
+                                   {"contact_friction", &p.contact_friction},
+                                   {"robot_turn_torque", &p.robot_turn_torque}})
+    if (physics[key])
+      *value = required<double>(physics, key, file, "physics");
+  if (physics["solver_iterations"])
+    p.solver_iterations = required<int>(physics, "solver_iterations", file, "physics");
+  if (!allFinite({p.friction, p.gravity, p.step, p.cfm, p.erp, p.contact_friction, p.robot_turn_torque}) ||
+      !(p.friction >= 0) || !(p.gravity > 0) || !(p.step > 0) || !(p.cfm >= 0) || !(p.erp > 0 && p.erp <= 1) ||
+      !(p.contact_friction >= 0) || !(p.robot_turn_torque > 0) || p.solver_iterations < 1)
+    fail(file, "physics",
+         "friction >= 0, gravity > 0, step > 0, cfm >= 0, 0 < erp <= 1, contact_friction >= 0, "
+         "robot_turn_torque > 0 and solver_iterations >= 1 expected");
 }
 
 void readGoal(const YAML::Node& root, const std::string& file, Scene& scene)

@@ -98,6 +98,10 @@ PlannerServices::PlannerServices(ros::NodeHandle& nh) : nh_(nh)
     throw core::ReasonerError("parameter ~reasoner_check_period: a positive number of seconds expected");
   nh.param("goal_bias", parameters_.goal_bias, parameters_.goal_bias);
   nh.param("heading_bias", parameters_.heading_bias, parameters_.heading_bias);
+  nh.param("heading_spread", parameters_.heading_spread, parameters_.heading_spread);
+  std::map<std::string, std::string> ompl_parameters;
+  nh.param("ompl_parameters", ompl_parameters, ompl_parameters);
+  parameters_.ompl_parameters.assign(ompl_parameters.begin(), ompl_parameters.end());
   nh.param("propagation_step", parameters_.propagation_step, parameters_.propagation_step);
   int min_steps = static_cast<int>(parameters_.min_control_steps);
   int max_steps = static_cast<int>(parameters_.max_control_steps);
@@ -145,6 +149,13 @@ bool PlannerServices::plan(Plan::Request& req, Plan::Response& res)
     request.seed = req.seed;
     request.use_knowledge = req.use_knowledge;
     request.parameters = parameters_;
+    for (const auto& setting : req.ompl_parameters)
+    {
+      const auto equals = setting.find('=');
+      if (equals == std::string::npos)
+        throw std::invalid_argument("ompl_parameters: '" + setting + "' is not name=value");
+      request.parameters.ompl_parameters.emplace_back(setting.substr(0, equals), setting.substr(equals + 1));
+    }
     request.cancellation = cancellation;
     core::MotionPlanner planner(s, *reasoner_);
     const core::PlanResult result = watchingTheReasoner(*cancellation, [&] { return planner.plan(request); });

@@ -10,7 +10,7 @@ namespace ontological_planner::core
 /**
  * \brief The control channel of the knowledge bias (section II-C): from a state, with probability
  * heading_bias the robot's planar velocity follows KnowledgeGoal::heading (to the push region of the
- * body occupying the goal, along the push, then to the goal), spread by up to kSpread and at
+ * body occupying the goal, along the push, then to the goal), turned by up to heading_spread and at
  * kMinSpeedFraction to 1 of the robot's speed; otherwise, and whenever no state is given, it is drawn
  * uniformly from the control bounds as in the baseline. KPIECE1 draws from it directly; PDST, RRT and EST
  * through their directed control sampler, which passes the state; SST samples controls without a state,
@@ -20,7 +20,7 @@ class KnowledgeControlSampler : public ompl::control::ControlSampler
 {
 public:
   KnowledgeControlSampler(const ompl::control::ControlSpace* space, const KnowledgeGoal& goal, double max_speed,
-                          double heading_bias);
+                          double heading_bias, double heading_spread);
 
   void sample(ompl::control::Control* control) override;
   void sample(ompl::control::Control* control, const ompl::base::State* state) override;
@@ -28,7 +28,6 @@ public:
   void sampleNext(ompl::control::Control* control, const ompl::control::Control* previous,
                   const ompl::base::State* state) override;
 
-  static constexpr double kSpread = 0.35;           ///< rad, largest deviation from the heading
   static constexpr double kMinSpeedFraction = 0.5;  ///< slowest guided speed, as a fraction of the robot's
 
 private:
@@ -36,6 +35,7 @@ private:
   const KnowledgeGoal& goal_;
   double max_speed_;
   double heading_bias_;
+  double heading_spread_;  ///< rad, largest deviation from the heading
 };
 
 }  // namespace ontological_planner::core

@@ -14,17 +14,6 @@
 
 namespace ontological_planner::core
 {
-/** \brief Parameters of the control planners (ROS parameters of the planner node). */
-struct PlannerParameters
-{
-  double goal_bias{0.05};             ///< probability of expanding towards the goal (all five planners)
-  double heading_bias{0.6};           ///< with knowledge: probability that a control follows the guidance
-  double propagation_step{0.05};      ///< s per propagation step
-  unsigned int min_control_steps{1};  ///< shortest control duration, in propagation steps
-  unsigned int max_control_steps{20}; ///< longest control duration, in propagation steps
-  double projection_cell{0.25};       ///< m, cell size of the projection (KPIECE1, PDST, EST)
-};
-
 /**
  * \brief Lets another thread stop a plan before its time limit (a shutdown, a reasoner that is gone), with
  * the reason the result reports. The planner checks it at every iteration; thread-safe.
@@ -58,7 +47,7 @@ struct PlanRequest
 {
   std::string planner{"KPIECE1"};  ///< KPIECE1, RRT, PDST, SST or EST
   double time_limit{10.0};         ///< s
-  unsigned int seed{1};
+  unsigned int seed{1};            ///< >= 1 (OMPL cannot use 0): the same seed gives the same tree
   bool use_knowledge{true};
   PlannerParameters parameters;
   std::shared_ptr<const PlanCancellation> cancellation;  ///< none: the plan runs to its time limit or solution
@@ -95,7 +84,10 @@ struct PlanResult
 /** \brief Names of the planners create() knows. */
 const std::vector<std::string>& plannerNames();
 
-/** \brief Creates a planner by name with its parameters. \throws std::invalid_argument for an unknown name. */
+/**
+ * \brief Creates a planner by name with its parameters (goal_bias, then ompl_parameters through its ParamSet).
+ * \throws std::invalid_argument for an unknown planner, an unknown OMPL parameter or a value it refuses.
+ */
 ompl::base::PlannerPtr createPlanner(const std::string& name, const ompl::control::SpaceInformationPtr& si,
                                      const PlannerParameters& parameters);
 

@@ -63,7 +63,7 @@ public:
   size_t robot() const { return robot_; }
 
 private:
-  /** The ODE world: no gravity (planar), the scene's CFM and ERP, 20 QuickStep iterations. */
+  /** The ODE world: no gravity (planar), the scene's CFM, ERP and QuickStep iterations. */
   void createWorld();
   /** The collision geometry of body i at its start pose. */
   dGeomID createBodyGeom(size_t i);

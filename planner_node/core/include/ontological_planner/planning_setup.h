@@ -6,18 +6,35 @@
 #include <ompl/control/SimpleSetup.h>
 
 #include <memory>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace ontological_planner::core
 {
+/**
+ * \brief Parameters of the control planners: the one place of their defaults (the planner node's
+ * ~parameters of the same names override them).
+ */
+struct PlannerParameters
+{
+  double goal_bias{0.05};             ///< probability of expanding towards the goal (all five planners)
+  double heading_bias{0.6};           ///< with knowledge: probability that a control follows the guidance
+  double heading_spread{0.35};        ///< rad, largest deviation of a guided control from the heading
+  double propagation_step{0.05};      ///< s per propagation step (a multiple of the scene's physics step)
+  unsigned int min_control_steps{1};  ///< shortest control duration, in propagation steps
+  unsigned int max_control_steps{20}; ///< longest control duration, in propagation steps
+  double projection_cell{0.25};       ///< m, cell size of the projection (robot position, push displacement)
+  /** OMPL parameters of the planner by name (its ParamSet, e.g. {"range", "0.5"}), set after the above. */
+  std::vector<std::pair<std::string, std::string>> ompl_parameters;
+};
+
 /** \brief Options of a physics-based planning problem. */
 struct PlanningOptions
 {
   bool use_knowledge{true};  ///< false: the paper's baseline (same physics, no kappa)
   KnowledgeInstantiator::Mode knowledge_mode{KnowledgeInstantiator::Mode::Cached};
-  double propagation_step{0.05};     ///< s per OMPL propagation step (a multiple of the ODE step)
-  unsigned int min_control_steps{1};  ///< control duration bounds, in propagation steps
-  unsigned int max_control_steps{20};
-  double projection_cell{0.25};       ///< m, cell size of the projection (robot position, push displacement)
+  PlannerParameters parameters;
 };
 
 /**

@@ -50,11 +50,14 @@ struct BodyModel
 /** \brief Physics settings of a scene. */
 struct PhysicsSettings
 {
-  double friction{0.5};
-  double gravity{9.81};
-  double step{0.01};  ///< ODE integration step (s)
-  double cfm{1e-5};
-  double erp{0.2};
+  double friction{0.5};           ///< floor friction coefficient mu (bodies slide against mu * m * g)
+  double gravity{9.81};           ///< m/s^2
+  double step{0.01};              ///< ODE integration step (s)
+  double cfm{1e-5};               ///< ODE constraint force mixing
+  double erp{0.2};                ///< ODE error reduction parameter
+  double contact_friction{0.3};   ///< friction coefficient of body-body contacts
+  int solver_iterations{20};      ///< ODE QuickStep iterations per step
+  double robot_turn_torque{1e3};  ///< N m, largest torque that keeps the robot from turning
 };
 
 /** \brief A scene: bodies with URDF models and poses, goal, physics, and its OWL individuals file. */

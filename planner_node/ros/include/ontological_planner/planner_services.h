@@ -22,9 +22,10 @@ namespace ontological_planner
  * the bodies as replayed) and a real-time replay of the solution with a TF frame per body.
  *
  * Parameters (private): ~scenes_dir, ~default_scene (paper_room), ~reasoner (/reasoner),
- * ~reasoner_wait (20 s), ~reasoner_check_period (0.5 s), ~frame_id (map), ~replay (true), ~goal_bias (0.05),
- * ~heading_bias (0.6), ~propagation_step (0.05 s), ~min_control_steps (1), ~max_control_steps (20),
- * ~projection_cell (0.25 m).
+ * ~reasoner_wait (20 s), ~reasoner_check_period (0.5 s), ~frame_id (map), ~replay (true), and one per field
+ * of core::PlannerParameters, whose defaults hold when it is not set: ~goal_bias, ~heading_bias,
+ * ~heading_spread, ~propagation_step, ~min_control_steps, ~max_control_steps, ~projection_cell,
+ * ~ompl_parameters (a dictionary of OMPL planner parameters by name).
  *
  * While a plan runs, the reasoner is checked every ~reasoner_check_period: a reasoner that is gone stops
  * the plan with that reason, in both modes.
