@@ -9,7 +9,8 @@ import subprocess
 import sys
 import tempfile
 import unittest
-import xml.etree.ElementTree as ET
+
+import rosunit
 
 ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 
@@ -53,17 +54,6 @@ class BenchmarkSmoke(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    tests = unittest.defaultTestLoader.loadTestsFromTestCase(BenchmarkSmoke)
-    ids = [t.id() for t in tests]
-    result = unittest.TextTestRunner(verbosity=2).run(tests)
-    if len(sys.argv) > 1:
-        bad = {t.id(): text for t, text in result.failures + result.errors}
-        suite = ET.Element("testsuite", name="benchmark_smoke", tests=str(len(ids)),
-                           failures=str(len(result.failures)), errors=str(len(result.errors)))
-        for test_id in ids:
-            case = ET.SubElement(suite, "testcase", classname="benchmark_smoke", name=test_id.split(".")[-1])
-            if test_id in bad:
-                ET.SubElement(case, "failure", message="failed").text = bad[test_id]
-        os.makedirs(os.path.dirname(sys.argv[1]), exist_ok=True)
-        ET.ElementTree(suite).write(sys.argv[1], encoding="utf-8", xml_declaration=True)
-    sys.exit(0 if result.wasSuccessful() else 1)
+    # rosunit writes the JUnit report catkin_test_results reads (the path is the first argument)
+    rosunit.unitrun("ontological_planner", "benchmark_smoke", BenchmarkSmoke,
+                    sysargs=["--gtest_output=xml:" + sys.argv[1]] if len(sys.argv) > 1 else ["--text"])

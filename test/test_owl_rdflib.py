@@ -6,7 +6,8 @@ import glob
 import os
 import sys
 import unittest
-import xml.etree.ElementTree as ET
+
+import rosunit
 
 import rdflib
 from rdflib.namespace import OWL, RDF, RDFS
@@ -66,26 +67,7 @@ class OwlFiles(unittest.TestCase):
             rdflib.Graph().parse(os.path.join(MALFORMED, "broken.owl"), format="xml")
 
 
-def write_junit(result, path, total):
-    suite = ET.Element("testsuite", name="owl_rdflib", tests=str(total),
-                       failures=str(len(result.failures)), errors=str(len(result.errors)))
-    bad = {test.id(): text for test, text in result.failures + result.errors}
-    for test_id in sorted(_ids):
-        case = ET.SubElement(suite, "testcase", classname="owl_rdflib", name=test_id.split(".")[-1])
-        if test_id in bad:
-            ET.SubElement(case, "failure", message="failed").text = bad[test_id]
-    ET.ElementTree(suite).write(path, encoding="utf-8", xml_declaration=True)
-
-
-_ids = []
-
 if __name__ == "__main__":
-    tests = unittest.defaultTestLoader.loadTestsFromTestCase(OwlFiles)
-    _ids.extend(t.id() for t in tests)
-    result = unittest.TextTestRunner(verbosity=2).run(tests)
-    if len(sys.argv) > 1:
-        os.makedirs(os.path.dirname(sys.argv[1]), exist_ok=True)
-        write_junit(result, sys.argv[1], tests.countTestCases())
-    print("%d passed, %d failed" % (result.testsRun - len(result.failures) - len(result.errors),
-                                    len(result.failures) + len(result.errors)))
-    sys.exit(0 if result.wasSuccessful() else 1)
+    # rosunit writes the JUnit report catkin_test_results reads (the path is the first argument)
+    rosunit.unitrun("ontological_planner", "owl_rdflib", OwlFiles,
+                    sysargs=["--gtest_output=xml:" + sys.argv[1]] if len(sys.argv) > 1 else ["--text"])

@@ -94,7 +94,7 @@ TEST_F(PrologReasonerTest, RegionAgainstWallIsInvalid)
 {
   // car pushed to the east wall: its front region overlaps the wall
   reasoner_->updateWorld(paperRoomWorld(2.4));
-  for (const auto& v : reasoner_->regionValidity())
+  for (const auto& v : reasoner_->validRegions())
     EXPECT_EQ(v.valid, v.element != "car_front") << v.element;
 }
 

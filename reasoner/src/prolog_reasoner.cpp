@@ -163,7 +163,7 @@ std::vector<std::string> PrologReasoner::goalOccupants()
   return occupants;
 }
 
-std::vector<RegionValidity> PrologReasoner::regionValidity(const std::string& object, const std::string& element,
+std::vector<RegionValidity> PrologReasoner::validRegions(const std::string& object, const std::string& element,
                                                            const std::string& valid)
 {
   std::vector<RegionValidity> result;

@@ -217,7 +217,7 @@ bool ReasonerServices::determineGoalRegion(DetermineGoalRegion::Request& req, De
 bool ReasonerServices::validRegion(ValidRegion::Request& req, ValidRegion::Response& res)
 {
   return answer(res, "valid_region", [&] {
-    for (const auto& a : reasoner_->regionValidity(req.object, req.element, req.valid))
+    for (const auto& a : reasoner_->validRegions(req.object, req.element, req.valid))
     {
       RegionValidity m;
       m.object = a.object;

@@ -91,7 +91,7 @@ std::shared_ptr<InstantiatedKnowledge> KnowledgeInstantiator::askReasoner(const 
   {
     if (knowledge_.classes[body] != BodyClass::Constrained)
       continue;
-    for (const auto& answer : reasoner_.regionValidityOf(scene_.bodies[body].name))
+    for (const auto& answer : reasoner_.validRegionsOf(scene_.bodies[body].name))
       for (const size_t r : knowledge_.regionsOf(body))
         if (knowledge_.regions[r].element == answer.element)
           kappa->region_valid[r] = answer.valid;

@@ -162,7 +162,7 @@ void MotionPlanner::describeStart(const PlanningSetup& setup, PlanResult& result
   result.robot = knowledge.robot;
   result.goal_radius = knowledge.task.goal_radius;
   // the reasoner holds the start's world: FormulateOntology (and kappa of the start, with knowledge) sent it
-  const auto validity = reasoner_.regionValidity();
+  const auto validity = reasoner_.validRegions();
   for (const auto& region : knowledge.regions)
   {
     const BodyModel& owner = scene_.bodies[region.body];

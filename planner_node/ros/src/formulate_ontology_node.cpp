@@ -32,7 +32,7 @@ int main(int argc, char** argv)
       std::printf("determine_goal_region(null)\n");
     for (const auto& o : occupants)
       std::printf("determine_goal_region(%s)\n", o.c_str());
-    for (const auto& v : client.regionValidity())
+    for (const auto& v : client.validRegions())
       std::printf("valid_region(%s, %s, %s)\n", v.object.c_str(), v.element.c_str(), v.valid ? "true" : "false");
     for (const auto& r : client.manipulationRegions())
       std::printf("manipulation_region(%s, %s): centre (%.3f, %.3f) in the object frame, %.3f x %.3f m\n",

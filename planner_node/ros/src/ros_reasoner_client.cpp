@@ -107,7 +107,7 @@ std::vector<std::string> RosReasonerClient::goalOccupants()
   return occupants;
 }
 
-std::vector<core::RegionValidity> RosReasonerClient::regionValidityOf(const std::string& object)
+std::vector<core::RegionValidity> RosReasonerClient::validRegionsOf(const std::string& object)
 {
   ValidRegion srv;
   srv.request.object = object;

@@ -30,10 +30,10 @@ public:
   std::vector<ObjectAction> actionTypes() override { return actionTypes("", "", ""); }
   std::vector<ManipulationRegion> manipulationRegions() override;
   std::vector<std::string> goalOccupants() override;
-  std::vector<RegionValidity> regionValidity() override { return regionValidity("", "", ""); }
-  std::vector<RegionValidity> regionValidityOf(const std::string& object) override
+  std::vector<RegionValidity> validRegions() override { return validRegions("", "", ""); }
+  std::vector<RegionValidity> validRegionsOf(const std::string& object) override
   {
-    return regionValidity(object, "", "");
+    return validRegions(object, "", "");
   }
   TaskKnowledge taskKnowledge() override;
 
@@ -46,7 +46,7 @@ public:
   /** \brief determine_goal_region/1 ("null" when free), with the argument bound when non-empty. */
   std::vector<std::string> determineGoalRegion(const std::string& object);
   /** \brief valid_region/3 with each argument bound when non-empty ("true"/"false" for the validity). */
-  std::vector<RegionValidity> regionValidity(const std::string& object, const std::string& element,
+  std::vector<RegionValidity> validRegions(const std::string& object, const std::string& element,
                                              const std::string& valid);
   /** \brief Name of the loaded scene ("" when none). */
   std::string sceneName();

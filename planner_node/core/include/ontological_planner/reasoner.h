@@ -95,9 +95,9 @@ public:
   /** \brief The objects occupying the goal region (empty when it is free). */
   virtual std::vector<std::string> goalOccupants() = 0;
   /** \brief All answers of valid_region(O, E, V). */
-  virtual std::vector<RegionValidity> regionValidity() = 0;
+  virtual std::vector<RegionValidity> validRegions() = 0;
   /** \brief The answers of valid_region(object, E, V). */
-  virtual std::vector<RegionValidity> regionValidityOf(const std::string& object) = 0;
+  virtual std::vector<RegionValidity> validRegionsOf(const std::string& object) = 0;
   /** \brief The task's robot, goal radius and robot limits. */
   virtual TaskKnowledge taskKnowledge() = 0;
 };

@@ -30,8 +30,8 @@ public:
   std::vector<core::ObjectAction> actionTypes() override;
   std::vector<core::ManipulationRegion> manipulationRegions() override;
   std::vector<std::string> goalOccupants() override;
-  std::vector<core::RegionValidity> regionValidity() override { return regionValidityOf(""); }
-  std::vector<core::RegionValidity> regionValidityOf(const std::string& object) override;
+  std::vector<core::RegionValidity> validRegions() override { return validRegionsOf(""); }
+  std::vector<core::RegionValidity> validRegionsOf(const std::string& object) override;
   core::TaskKnowledge taskKnowledge() override;
 
   /**
