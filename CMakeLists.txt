@@ -41,10 +41,15 @@ target_include_directories(op_reasoning PUBLIC reasoner/include ${SWIPL_INCLUDE_
 target_link_directories(op_reasoning PUBLIC ${SWIPL_LIBRARY_DIRS})
 target_link_libraries(op_reasoning PUBLIC op_reasoner_interface ${SWIPL_LIBRARIES})
 
+# ---------------------------------------------------------------- scenes: scene.yaml + URDFs (ROS-free, no physics)
+add_library(op_scene
+  planner_node/core/src/scene.cpp
+  planner_node/core/src/planar_geometry.cpp)
+target_include_directories(op_scene PUBLIC planner_node/core/include ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(op_scene PUBLIC ${urdfdom_LIBRARIES} yaml-cpp)
+
 # ---------------------------------------------------------------- physics/knowledge/planning core (ROS-free)
 add_library(op_core
-  planner_node/core/src/scene.cpp
-  planner_node/core/src/planar_geometry.cpp
   planner_node/core/src/abstract_knowledge.cpp
   planner_node/core/src/knowledge_rules.cpp
   planner_node/core/src/knowledge_instantiator.cpp
@@ -56,10 +61,10 @@ add_library(op_core
   planner_node/core/src/knowledge_goal.cpp
   planner_node/core/src/knowledge_control_sampler.cpp
   planner_node/core/src/motion_planner.cpp)
-target_include_directories(op_core PUBLIC planner_node/core/include ${urdfdom_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS}
-  ${ODE_INCLUDE_DIRS} /usr/include/eigen3)
+target_include_directories(op_core PUBLIC planner_node/core/include ${OMPL_INCLUDE_DIRS} ${ODE_INCLUDE_DIRS}
+  /usr/include/eigen3)
 target_compile_definitions(op_core PUBLIC ${ODE_CFLAGS_OTHER})
-target_link_libraries(op_core PUBLIC op_reasoner_interface ${urdfdom_LIBRARIES} yaml-cpp ${OMPL_LIBRARIES} ${ODE_LIBRARIES})
+target_link_libraries(op_core PUBLIC op_reasoner_interface op_scene ${OMPL_LIBRARIES} ${ODE_LIBRARIES})
 
 # ---------------------------------------------------------------- planner-side ROS layer and nodes
 add_library(op_ros
@@ -80,7 +85,7 @@ add_executable(reasoner_node
   reasoner/src/reasoner_node.cpp
   reasoner/src/reasoner_services.cpp)
 target_include_directories(reasoner_node PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(reasoner_node op_reasoning ${catkin_LIBRARIES})
+target_link_libraries(reasoner_node op_reasoning op_scene ${catkin_LIBRARIES})
 add_dependencies(reasoner_node ${PROJECT_NAME}_generate_messages_cpp)
 
 add_executable(reasoner_benchmark test/benchmark/reasoner_latency.cpp)
@@ -98,7 +103,7 @@ target_link_libraries(plan_once op_core op_reasoning ${catkin_LIBRARIES})
 
 catkin_install_python(PROGRAMS scripts/query scripts/reasoner_soak
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(TARGETS reasoner_node planner_node plan_once reasoner_benchmark propagation_benchmark formulate_ontology op_reasoning op_core op_ros
+install(TARGETS reasoner_node planner_node plan_once reasoner_benchmark propagation_benchmark formulate_ontology op_reasoning op_scene op_core op_ros
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
@@ -113,7 +118,7 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_prolog_reasoner PRIVATE SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
   catkin_add_gtest(test_scene test/test_scene.cpp)
-  target_link_libraries(test_scene op_core gtest_main)
+  target_link_libraries(test_scene op_scene gtest_main)
   target_compile_definitions(test_scene PRIVATE SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
   foreach(core_test test_physics test_knowledge_rules test_knowledge_instantiator test_motion_planner test_guidance

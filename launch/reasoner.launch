@@ -2,7 +2,7 @@
   <!-- The knowledge-based reasoning engine: OWL TBox + a scene ABox, Prolog modules of reasoner/.
        The query server's options keep their defaults (reasoner/query_server.pl, option_default/3)
        unless an argument below is given. -->
-  <arg name="scene" default="paper_room" doc="scene under scenes/ whose OWL individuals are loaded"/>
+  <arg name="scene" default="paper_room" doc="scene under scenes/ whose OWL individuals and initial world are loaded"/>
   <arg name="query_time_limit" default="" doc="seconds a query (or one incremental solution) may take"/>
   <arg name="idle_timeout" default="" doc="seconds after which an unused open query is finished"/>
   <arg name="max_open_queries" default="" doc="incremental queries open at once"/>
@@ -11,7 +11,7 @@
   <node pkg="ontological_planner" type="reasoner_node" name="reasoner" output="screen" required="true">
     <param name="module_dir" value="$(find ontological_planner)/reasoner"/>
     <rosparam param="tbox_files" subst_value="true">["$(find ontological_planner)/owl/manipulation.owl"]</rosparam>
-    <param name="scene_owl" value="$(find ontological_planner)/scenes/$(arg scene)/$(arg scene).owl"/>
+    <param name="scene" value="$(find ontological_planner)/scenes/$(arg scene)/scene.yaml"/>
     <param if="$(eval query_time_limit != '')" name="query_time_limit" value="$(arg query_time_limit)" type="double"/>
     <param if="$(eval idle_timeout != '')" name="idle_timeout" value="$(arg idle_timeout)" type="double"/>
     <param if="$(eval max_open_queries != '')" name="max_open_queries" value="$(arg max_open_queries)" type="int"/>

@@ -128,4 +128,5 @@ world_physics(Mu, G) :-
     (   physics_fact(Mu, G) -> true ; no_world ).
 
 no_world :-
-    existence_error(world_state, current).
+    throw(error(existence_error(world_state, current),
+                context(_, 'no world yet: ~update_world sets it, or ~load_scene with a scene_file, or the ~scene parameter at start'))).

@@ -20,7 +20,7 @@ import rospkg
 import rospy
 import rostest
 
-from ontological_planner.srv import Plan, PrologQuery
+from ontological_planner.srv import DetermineGoalRegion, LoadScene, ObjectClassification, Plan, PrologQuery
 
 PACKAGE = rospkg.RosPack().get_path("ontological_planner")
 
@@ -28,7 +28,7 @@ PACKAGE = rospkg.RosPack().get_path("ontological_planner")
 def start_reasoner(name, time_limit):
     process = subprocess.Popen(
         ["rosrun", "ontological_planner", "reasoner_node", "__name:=" + name,
-         "_module_dir:=%s/reasoner" % PACKAGE, "_scene_owl:=%s/scenes/paper_room/paper_room.owl" % PACKAGE,
+         "_module_dir:=%s/reasoner" % PACKAGE, "_scene:=%s/scenes/paper_room/scene.yaml" % PACKAGE,
          "_query_time_limit:=%s" % time_limit],
         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     rospy.wait_for_service("/%s/query" % name, timeout=60)
@@ -86,6 +86,33 @@ class NodeFaults(unittest.TestCase):
             print("idle reasoner: exit %d %.2f s after signal %d" % (code, seconds, sig))
             self.assertLess(seconds, 1.0, "signal %d" % sig)
             self.assertEqual(code, 0, "signal %d" % sig)
+
+    def test_reasoner_answers_right_after_start(self):
+        # the scene's initial world is read at start: no ~update_world (or formulate_ontology) needed
+        reasoner = start_reasoner("fresh_reasoner", 1.0)
+        occupants = rospy.ServiceProxy("/fresh_reasoner/determine_goal_region", DetermineGoalRegion)(object="")
+        self.assertTrue(occupants.ok, occupants.message)
+        self.assertEqual(occupants.objects, ["car"])
+        # another scene with its world, through ~load_scene
+        corridor = "%s/scenes/corridor/scene.yaml" % PACKAGE
+        loaded = rospy.ServiceProxy("/fresh_reasoner/load_scene", LoadScene)(scene_file=corridor, owl_file="")
+        self.assertTrue(loaded.ok, loaded.message)
+        self.assertEqual(loaded.scene, "corridor")
+        fixed = rospy.ServiceProxy("/fresh_reasoner/object_classification", ObjectClassification)(
+            object="wall_east", object_type="", manip_type="")
+        self.assertEqual([c.object_type for c in fixed.solutions], ["fixed"])
+        # OWL only: the world is forgotten, and the message says which service sets it
+        owl_only = rospy.ServiceProxy("/fresh_reasoner/load_scene", LoadScene)(
+            scene_file="", owl_file="%s/scenes/paper_room/paper_room.owl" % PACKAGE)
+        self.assertTrue(owl_only.ok, owl_only.message)
+        missing = rospy.ServiceProxy("/fresh_reasoner/determine_goal_region", DetermineGoalRegion)(object="")
+        self.assertFalse(missing.ok)
+        self.assertIn("update_world", missing.message)
+        broken = rospy.ServiceProxy("/fresh_reasoner/load_scene", LoadScene)(
+            scene_file="%s/test/scenes/bad/nan_pose.yaml" % PACKAGE, owl_file="")
+        self.assertFalse(broken.ok)
+        self.assertIn("nan_pose.yaml", broken.message)
+        exit_seconds(reasoner, signal.SIGINT)
 
     def test_reasoner_interrupts_a_query_and_answers_it(self):
         for sig in (signal.SIGINT, signal.SIGTERM):

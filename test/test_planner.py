@@ -1,9 +1,8 @@
 #!/usr/bin/env python3
 """rostest: the paper's experiment through the planner node's ~plan service, and its error paths."""
-import subprocess
-import time
 import unittest
 
+import rospkg
 import rospy
 import rostest
 
@@ -71,6 +70,15 @@ class PlannerNode(unittest.TestCase):
         self.assertEqual(sorted(regions), [("car", "car_front"), ("car", "car_rear")])
         self.assertTrue(all(r.valid for r in response.regions))
         self.assertAlmostEqual(regions[("car", "car_rear")].cx, GOAL_X - CAR_HALF_LENGTH - 0.25)
+
+    def test_a_scene_file_anywhere(self):
+        corridor = rospkg.RosPack().get_path("ontological_planner") + "/scenes/corridor/scene.yaml"
+        response = self.request("KPIECE1", 1, scene=corridor)
+        self.assertTrue(response.success, response.message)
+        self.assertIn("wall_east", [b.name for b in response.bodies])
+        missing = self.request("KPIECE1", 1, scene="/nowhere/scene.yaml")
+        self.assertFalse(missing.success)
+        self.assertIn("/nowhere/scene.yaml", missing.message)
 
     def test_bad_requests(self):
         for kwargs, expected in [({"planner": "AStar"}, "unknown planner 'AStar'"),

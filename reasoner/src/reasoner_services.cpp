@@ -1,5 +1,7 @@
 #include "ontological_planner/reasoner_services.h"
 
+#include "ontological_planner/scene.h"
+
 #include <ros/package.h>
 
 #include <string>
@@ -46,15 +48,16 @@ ReasonerServices::ReasonerServices(ros::NodeHandle& nh)
   nh.param<std::string>("module_dir", module_dir, package_dir + "/reasoner");
   std::vector<std::string> tbox_files;
   nh.param("tbox_files", tbox_files, std::vector<std::string>{package_dir + "/owl/manipulation.owl"});
-  std::string scene_owl;
-  nh.param<std::string>("scene_owl", scene_owl, "");
+  std::string scene_file;
+  nh.param<std::string>("scene", scene_file, "");
 
   reasoner_ = std::make_unique<core::PrologReasoner>(module_dir, tbox_files);
   configureQueryServer(nh);
-  if (!scene_owl.empty())
+  if (!scene_file.empty())
   {
-    reasoner_->loadScene(scene_owl);
-    ROS_INFO("reasoner: loaded scene '%s' from %s", reasoner_->sceneName().c_str(), scene_owl.c_str());
+    loadSceneWithWorld(scene_file);
+    ROS_INFO("reasoner: loaded scene '%s' and its initial world from %s", reasoner_->sceneName().c_str(),
+             scene_file.c_str());
   }
 
   services_.push_back(nh.advertiseService("query", &ReasonerServices::query, this));
@@ -271,10 +274,28 @@ bool ReasonerServices::updateWorld(UpdateWorld::Request& req, UpdateWorld::Respo
   });
 }
 
+void ReasonerServices::loadSceneWithWorld(const std::string& scene_file)
+{
+  core::Scene scene;
+  try
+  {
+    scene = core::loadScene(scene_file);
+  }
+  catch (const core::SceneError& e)
+  {
+    throw ReasonerError(e.what());
+  }
+  reasoner_->loadScene(scene.owl_file);
+  reasoner_->updateWorld(scene.initialWorldFacts());
+}
+
 bool ReasonerServices::loadScene(LoadScene::Request& req, LoadScene::Response& res)
 {
   return answer(res, "load_scene", [&] {
-    reasoner_->loadScene(req.owl_file);
+    if (!req.scene_file.empty())
+      loadSceneWithWorld(req.scene_file);
+    else
+      reasoner_->loadScene(req.owl_file);
     res.scene = reasoner_->sceneName();
   });
 }

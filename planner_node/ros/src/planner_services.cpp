@@ -120,14 +120,21 @@ PlannerServices::PlannerServices(ros::NodeHandle& nh) : nh_(nh)
   plan_service_ = nh.advertiseService("plan", &PlannerServices::plan, this);
 }
 
-const core::Scene& PlannerServices::scene(const std::string& name)
+const core::Scene& PlannerServices::scene(const std::string& name_or_file)
 {
-  const auto found = scenes_.find(name);
+  const auto found = scenes_.find(name_or_file);
   if (found != scenes_.end())
     return found->second;
-  if (name.empty() || name.find('/') != std::string::npos || name.find("..") != std::string::npos)
-    throw core::SceneError("unknown scene '" + name + "': give the name of a folder of " + scenes_dir_);
-  return scenes_.emplace(name, core::loadScene(scenes_dir_ + "/" + name + "/scene.yaml")).first->second;
+  const auto ends_with = [&](const std::string& suffix) {
+    return name_or_file.size() > suffix.size() &&
+           name_or_file.compare(name_or_file.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  if (ends_with(".yaml") || ends_with(".yml"))  // a scene file anywhere: the user's own scene
+    return scenes_.emplace(name_or_file, core::loadScene(name_or_file)).first->second;
+  if (name_or_file.empty() || name_or_file.find('/') != std::string::npos || name_or_file.find("..") != std::string::npos)
+    throw core::SceneError("unknown scene '" + name_or_file + "': give the name of a folder of " + scenes_dir_ +
+                           " or the path of a scene.yaml");
+  return scenes_.emplace(name_or_file, core::loadScene(scenes_dir_ + "/" + name_or_file + "/scene.yaml")).first->second;
 }
 
 bool PlannerServices::plan(Plan::Request& req, Plan::Response& res)

@@ -25,7 +25,8 @@ namespace ontological_planner
  * \brief ROS face of the reasoner: json_prolog-compatible generic services and one typed
  * service per predicate, all translated to PrologReasoner and the query server module.
  *
- * Parameters (private): ~module_dir, ~tbox_files, ~scene_owl, and one per option of the query server
+ * Parameters (private): ~module_dir, ~tbox_files, ~scene (a scene.yaml: its OWL individuals and initial world
+ * are loaded at start, so the predicates answer at once), and one per option of the query server
  * (query_server.pl's option_default/3 holds their names and defaults: ~query_time_limit, ~idle_timeout,
  * ~max_open_queries, ~max_solutions, ~max_query_memory, ~max_query_length).
  */
@@ -51,6 +52,8 @@ private:
   bool updateWorld(UpdateWorld::Request& req, UpdateWorld::Response& res);
   bool loadScene(LoadScene::Request& req, LoadScene::Response& res);
   void reapIdleQueries(const ros::TimerEvent&);
+  /** Loads a scene.yaml's OWL individuals and its initial world; throws ReasonerError naming the file. */
+  void loadSceneWithWorld(const std::string& scene_file);
   /** Passes every ~parameter named like a query server option to it; throws ReasonerError on a bad value. */
   void configureQueryServer(ros::NodeHandle& nh);
   static double queryServerOption(const std::string& key);

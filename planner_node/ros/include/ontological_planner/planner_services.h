@@ -49,7 +49,8 @@ private:
                                        const std::function<core::PlanResult()>& plan);
   /** Markers of the plan and the replay of its solution, from what the plan holds (no reasoner call). */
   void publishPlan(const core::Scene& scene, const core::PlanResult& result);
-  const core::Scene& scene(const std::string& name);
+  /** A scene by folder name under ~scenes_dir or by the path of its scene.yaml; each is read once. */
+  const core::Scene& scene(const std::string& name_or_file);
   void fillResponse(const core::Scene& scene, const core::PlanResult& result, Plan::Response& res) const;
   visualization_msgs::Marker marker(const std::string& ns, int id, int type) const;
   /** The bodies at poses (Scene::bodies order). */
