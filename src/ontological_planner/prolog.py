@@ -54,7 +54,7 @@ class PrologQueryHandle:
 class Prolog:
     """Client of a reasoner node's ~query, ~next_solution and ~finish services."""
 
-    def __init__(self, node="/reasoner", timeout=10.0):
+    def __init__(self, node="reasoner", timeout=10.0):
         self._node = node.rstrip("/")
         for name in ("query", "next_solution", "finish"):
             rospy.wait_for_service(self._node + "/" + name, timeout=timeout)

@@ -138,17 +138,17 @@ def node_pid(node, caller):
 class FuzzRun:
     """Sends fuzzed queries to a reasoner node and keeps the figures."""
 
-    def __init__(self, node="/reasoner", seed=1, caller=None):
-        self.node = node
+    def __init__(self, node="reasoner", seed=1, caller=None):
+        self.node = rospy.resolve_name(node)
         self.fuzzer = QueryFuzzer(seed)
         self.caller = caller or rospy.get_name()
         for name in ("query", "next_solution", "finish", "determine_goal_region"):
-            rospy.wait_for_service(node + "/" + name, timeout=30)
-        self.open = rospy.ServiceProxy(node + "/query", PrologQuery, persistent=True)
-        self.next = rospy.ServiceProxy(node + "/next_solution", PrologNextSolution, persistent=True)
-        self.finish = rospy.ServiceProxy(node + "/finish", PrologFinish, persistent=True)
-        self.goal_region = rospy.ServiceProxy(node + "/determine_goal_region", DetermineGoalRegion)
-        self.pid = node_pid(node, self.caller)
+            rospy.wait_for_service(self.node + "/" + name, timeout=30)
+        self.open = rospy.ServiceProxy(self.node + "/query", PrologQuery, persistent=True)
+        self.next = rospy.ServiceProxy(self.node + "/next_solution", PrologNextSolution, persistent=True)
+        self.finish = rospy.ServiceProxy(self.node + "/finish", PrologFinish, persistent=True)
+        self.goal_region = rospy.ServiceProxy(self.node + "/determine_goal_region", DetermineGoalRegion)
+        self.pid = node_pid(self.node, self.caller)
         self.time_limit = self.node_time_limit()
         self.counts = {"queries": 0, "answered": 0, "refused": 0, "failed": 0, "crashes": 0, "hangs": 0}
         self.slowest = (0.0, "")

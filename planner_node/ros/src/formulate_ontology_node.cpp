@@ -14,7 +14,7 @@ int main(int argc, char** argv)
   std::string reasoner;
   double wait = 20.0;
   private_nh.param<std::string>("scene", scene_file, "");
-  private_nh.param<std::string>("reasoner", reasoner, "/reasoner");
+  private_nh.param<std::string>("reasoner", reasoner, "reasoner");  // relative: the reasoner of this namespace
   private_nh.param("wait_timeout", wait, wait);
   try
   {

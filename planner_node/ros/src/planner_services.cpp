@@ -91,7 +91,7 @@ PlannerServices::PlannerServices(ros::NodeHandle& nh) : nh_(nh)
   nh.param("replay", replay_enabled_, true);
   std::string reasoner;
   double wait = 20.0;
-  nh.param<std::string>("reasoner", reasoner, "/reasoner");
+  nh.param<std::string>("reasoner", reasoner, "reasoner");  // relative: the reasoner of this namespace
   nh.param("reasoner_wait", wait, wait);
   nh.param("reasoner_check_period", reasoner_check_period_, reasoner_check_period_);
   if (!(reasoner_check_period_ > 0.0))

@@ -11,7 +11,7 @@
 namespace ontological_planner
 {
 RosReasonerClient::RosReasonerClient(ros::NodeHandle& nh, const std::string& reasoner_node, double wait_timeout)
-  : nh_(nh), node_(reasoner_node)
+  : nh_(nh), node_(ros::names::resolve(reasoner_node))
 {
   for (const char* service : {"load_scene", "update_world", "object_classification", "action_type",
                               "manipulation_regions", "determine_goal_region", "valid_region", "task_knowledge"})
