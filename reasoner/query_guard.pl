@@ -108,9 +108,22 @@ refuse(What) :-
 
 refusal_message(error(permission_error(call, client_goal, Name/Arity), _), Message) :-
     !,
-    format(string(Message), "~q is not among the predicates a query may call", [Name/Arity]).
+    (   known_procedure(Name, Arity)
+    ->  format(string(Message), "~q is not among the predicates a query may call", [Name/Arity])
+    ;   format(string(Message), "unknown procedure ~q", [Name/Arity])
+    ).
 refusal_message(error(permission_error(call, client_goal, What), _), Message) :-
     format(string(Message), "~w is not allowed", [What]).
+
+%   A procedure exists when the query module sees it (built-in, imported,
+%   or in the autoload index), whether or not the allow-list holds it.
+
+known_procedure(Name, Arity) :-
+    functor(Head, Name, Arity),
+    (   predicate_property(reasoner_user:Head, defined)
+    ->  true
+    ;   catch('$in_library'(Name, Arity, _), _, fail)
+    ).
 
 %   Control constructs and meta-predicates: their goal arguments are guarded.
 

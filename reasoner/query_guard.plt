@@ -10,6 +10,8 @@ test(allowed_goal_is_kept, G == valid_region(car, E, V)) :-
     guard_goal(valid_region(car, E, V), G).
 test(unknown_predicate_named, M == "shell/1 is not among the predicates a query may call") :-
     refused(shell(ls), M).
+test(unknown_procedure_named, M == "unknown procedure valid_regions/3") :-
+    refused(valid_regions(_, _, _), M).
 test(refused_inside_control, [forall(member(G, [(true, halt), (fail ; halt), \+ halt, findall(X, retract(X), _),
                                                 forall(true, assertz(a)), catch(true, _, halt),
                                                 call(halt), maplist(assertz, [a]), aggregate_all(count, halt, _),

@@ -18,8 +18,10 @@ class PlannerNode(unittest.TestCase):
         rospy.wait_for_service("/planner/plan", timeout=60)
         cls.plan = rospy.ServiceProxy("/planner/plan", Plan)
 
-    def request(self, planner="KPIECE1", seed=1, knowledge=True, time_limit=10.0, scene=""):
-        return self.plan(scene=scene, planner=planner, time_limit=time_limit, seed=seed, use_knowledge=knowledge)
+    def request(self, planner="KPIECE1", seed=1, knowledge=True, time_limit=10.0, scene="", parameters=(),
+                return_tree=False):
+        return self.plan(scene=scene, planner=planner, time_limit=time_limit, seed=seed, use_knowledge=knowledge,
+                         parameters=list(parameters), return_tree=return_tree)
 
     def check_solution(self, response):
         car = response.body_paths[response.body_names.index("car")].poses[-1].pose.position
@@ -80,11 +82,35 @@ class PlannerNode(unittest.TestCase):
         self.assertFalse(missing.success)
         self.assertIn("/nowhere/scene.yaml", missing.message)
 
+    def test_parameters_are_read_at_each_request_and_a_request_overrides_them(self):
+        before = self.request("RRT", 4, return_tree=True)
+        rospy.set_param("/planner/heading_bias", 0.1)
+        try:
+            changed = self.request("RRT", 4, return_tree=True)
+        finally:
+            rospy.delete_param("/planner/heading_bias")
+        overridden = self.request("RRT", 4, parameters=["heading_bias=0.1"], return_tree=True)
+        again = self.request("RRT", 4, return_tree=True)
+        self.assertNotEqual(before.tree_edges, changed.tree_edges)
+        self.assertEqual(changed.tree_edges, overridden.tree_edges)
+        self.assertEqual(before.tree_edges, again.tree_edges)
+        for bad, expected in [("heading_bias", "not name=value"), ("speed=2", "unknown planner parameter 'speed'"),
+                              ("min_control_steps=-1", "not a non-negative integer"),
+                              ("goal_bias=much", "not a number"), ("goal_bias=2", "goal_bias must be")]:
+            response = self.request(parameters=[bad])
+            self.assertFalse(response.success, bad)
+            self.assertIn(expected, response.message)
+
+    def test_tree_only_when_asked(self):
+        self.assertEqual(len(self.request("KPIECE1", 1).tree_edges), 0)
+        with_tree = self.request("KPIECE1", 1, return_tree=True)
+        self.assertEqual(len(with_tree.tree_edges), 2 * (with_tree.tree_states - 1))
+
     def test_bad_requests(self):
         for kwargs, expected in [({"planner": "AStar"}, "unknown planner 'AStar'"),
                                  ({"time_limit": 0.0}, "time_limit"),
                                  ({"time_limit": -3.0}, "time_limit"),
-                                 ({"scene": "nowhere"}, "nowhere"),
+                                 ({"scene": "nowhere"}, "corridor, paper_room, paper_room_side"),
                                  ({"scene": "../../etc"}, "unknown scene")]:
             response = self.request(**kwargs)
             self.assertFalse(response.success, kwargs)

@@ -111,6 +111,14 @@ std::optional<std::string> requestProblem(const PlanRequest& request)
     return "heading_spread must be an angle in [0, pi] rad, got " + std::to_string(request.parameters.heading_spread);
   if (request.seed == 0)
     return "seed must be at least 1 (OMPL cannot be seeded with 0)";
+  const PlannerParameters& p = request.parameters;
+  if (!(p.goal_bias >= 0.0 && p.goal_bias <= 1.0))
+    return "goal_bias must be a probability in [0, 1], got " + std::to_string(p.goal_bias);
+  if (!(p.propagation_step > 0.0) || !(p.projection_cell > 0.0))
+    return "propagation_step and projection_cell must be positive";
+  if (p.min_control_steps < 1 || p.max_control_steps < p.min_control_steps)
+    return "1 <= min_control_steps <= max_control_steps expected, got " + std::to_string(p.min_control_steps) +
+           " and " + std::to_string(p.max_control_steps);
   return std::nullopt;
 }
 }  // namespace

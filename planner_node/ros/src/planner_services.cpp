@@ -5,6 +5,10 @@
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
+#include <set>
+#include <limits>
+#include <stdexcept>
 #include <condition_variable>
 #include <thread>
 
@@ -75,6 +79,75 @@ PlanBody planBody(const core::BodyModel& b)
   return m;
 }
 
+/** Calls visit(name, field) for every planner parameter a ROS name sets: the one list of those names. */
+template <typename Visit>
+void visitParameters(core::PlannerParameters& p, Visit visit)
+{
+  visit("goal_bias", p.goal_bias);
+  visit("heading_bias", p.heading_bias);
+  visit("heading_spread", p.heading_spread);
+  visit("propagation_step", p.propagation_step);
+  visit("min_control_steps", p.min_control_steps);
+  visit("max_control_steps", p.max_control_steps);
+  visit("projection_cell", p.projection_cell);
+}
+
+void readParameter(const ros::NodeHandle& nh, const std::string& name, double& value)
+{
+  if (nh.hasParam(name) && !nh.getParam(name, value))
+    throw std::invalid_argument("parameter " + nh.resolveName(name) + ": a number expected");
+}
+
+void readParameter(const ros::NodeHandle& nh, const std::string& name, unsigned int& value)
+{
+  int number = 0;
+  if (!nh.hasParam(name))
+    return;
+  if (!nh.getParam(name, number) || number < 0)
+    throw std::invalid_argument("parameter " + nh.resolveName(name) + ": a non-negative integer expected");
+  value = static_cast<unsigned int>(number);
+}
+
+void parseParameter(const std::string& name, const std::string& text, double& value)
+{
+  size_t used = 0;
+  try
+  {
+    value = std::stod(text, &used);
+  }
+  catch (const std::exception&)
+  {
+    used = 0;
+  }
+  if (used == 0 || used != text.size())
+    throw std::invalid_argument("parameters: " + name + " = '" + text + "' is not a number");
+}
+
+void parseParameter(const std::string& name, const std::string& text, unsigned int& value)
+{
+  size_t used = 0;
+  unsigned long number = 0;
+  try
+  {
+    number = text.find('-') == std::string::npos ? std::stoul(text, &used) : 0;
+  }
+  catch (const std::exception&)
+  {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || number > std::numeric_limits<unsigned int>::max())
+    throw std::invalid_argument("parameters: " + name + " = '" + text + "' is not a non-negative integer");
+  value = static_cast<unsigned int>(number);
+}
+
+std::pair<std::string, std::string> nameAndValue(const std::string& setting, const char* field)
+{
+  const auto equals = setting.find('=');
+  if (equals == std::string::npos || equals == 0)
+    throw std::invalid_argument(std::string(field) + ": '" + setting + "' is not name=value");
+  return {setting.substr(0, equals), setting.substr(equals + 1)};
+}
+
 bool moved(const core::PlanResult& result, size_t body)
 {
   const auto& first = result.trajectory.front()[body];
@@ -96,28 +169,44 @@ PlannerServices::PlannerServices(ros::NodeHandle& nh) : nh_(nh)
   nh.param("reasoner_check_period", reasoner_check_period_, reasoner_check_period_);
   if (!(reasoner_check_period_ > 0.0))
     throw core::ReasonerError("parameter ~reasoner_check_period: a positive number of seconds expected");
-  nh.param("goal_bias", parameters_.goal_bias, parameters_.goal_bias);
-  nh.param("heading_bias", parameters_.heading_bias, parameters_.heading_bias);
-  nh.param("heading_spread", parameters_.heading_spread, parameters_.heading_spread);
-  std::map<std::string, std::string> ompl_parameters;
-  nh.param("ompl_parameters", ompl_parameters, ompl_parameters);
-  parameters_.ompl_parameters.assign(ompl_parameters.begin(), ompl_parameters.end());
-  nh.param("propagation_step", parameters_.propagation_step, parameters_.propagation_step);
-  int min_steps = static_cast<int>(parameters_.min_control_steps);
-  int max_steps = static_cast<int>(parameters_.max_control_steps);
-  nh.param("min_control_steps", min_steps, min_steps);
-  nh.param("max_control_steps", max_steps, max_steps);
-  if (min_steps < 1 || max_steps < min_steps)
-    throw core::ReasonerError("parameters: 1 <= ~min_control_steps <= ~max_control_steps expected");
-  parameters_.min_control_steps = static_cast<unsigned int>(min_steps);
-  parameters_.max_control_steps = static_cast<unsigned int>(max_steps);
-  nh.param("projection_cell", parameters_.projection_cell, parameters_.projection_cell);
+  parametersFor(Plan::Request());  // a bad ~parameter stops the node at start, naming it
 
   reasoner_ = std::make_unique<RosReasonerClient>(nh, reasoner, wait);
   robot_path_pub_ = nh.advertise<nav_msgs::Path>("robot_path", 1, true);
   markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("markers", 1, true);
   plan_markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("plan_markers", 1, true);
   plan_service_ = nh.advertiseService("plan", &PlannerServices::plan, this);
+}
+
+core::PlannerParameters PlannerServices::parametersFor(const Plan::Request& req) const
+{
+  core::PlannerParameters p;  // the defaults, then the node's ~parameters as they are now, then the request's
+  visitParameters(p, [&](const char* name, auto& field) { readParameter(nh_, name, field); });
+  std::map<std::string, std::string> ompl_parameters;
+  if (nh_.hasParam("ompl_parameters") && !nh_.getParam("ompl_parameters", ompl_parameters))
+    throw std::invalid_argument("parameter " + nh_.resolveName("ompl_parameters") +
+                                ": a dictionary of names and values (as strings) expected");
+  p.ompl_parameters.assign(ompl_parameters.begin(), ompl_parameters.end());
+  for (const auto& setting : req.parameters)
+  {
+    const auto [name, value] = nameAndValue(setting, "parameters");
+    bool known = false;
+    std::string names;
+    visitParameters(p, [&, &name = name, &value = value](const char* n, auto& field) {
+      names += (names.empty() ? "" : ", ") + std::string(n);
+      if (name == n)
+      {
+        parseParameter(name, value, field);
+        known = true;
+      }
+    });
+    if (!known)
+      throw std::invalid_argument("parameters: unknown planner parameter '" + name + "' (known: " + names +
+                                  "; OMPL's own go in ompl_parameters)");
+  }
+  for (const auto& setting : req.ompl_parameters)
+    p.ompl_parameters.push_back(nameAndValue(setting, "ompl_parameters"));
+  return p;
 }
 
 const core::Scene& PlannerServices::scene(const std::string& name_or_file)
@@ -131,10 +220,22 @@ const core::Scene& PlannerServices::scene(const std::string& name_or_file)
   };
   if (ends_with(".yaml") || ends_with(".yml"))  // a scene file anywhere: the user's own scene
     return scenes_.emplace(name_or_file, core::loadScene(name_or_file)).first->second;
-  if (name_or_file.empty() || name_or_file.find('/') != std::string::npos || name_or_file.find("..") != std::string::npos)
-    throw core::SceneError("unknown scene '" + name_or_file + "': give the name of a folder of " + scenes_dir_ +
-                           " or the path of a scene.yaml");
-  return scenes_.emplace(name_or_file, core::loadScene(scenes_dir_ + "/" + name_or_file + "/scene.yaml")).first->second;
+  const std::string file = scenes_dir_ + "/" + name_or_file + "/scene.yaml";
+  if (name_or_file.empty() || name_or_file.find('/') != std::string::npos ||
+      name_or_file.find("..") != std::string::npos || !std::filesystem::exists(file))
+  {
+    std::set<std::string> available;
+    std::error_code error;
+    for (const auto& entry : std::filesystem::directory_iterator(scenes_dir_, error))
+      if (std::filesystem::exists(entry.path() / "scene.yaml"))
+        available.insert(entry.path().filename().string());
+    std::string names;
+    for (const auto& n : available)
+      names += (names.empty() ? "" : ", ") + n;
+    throw core::SceneError("unknown scene '" + name_or_file + "': give the path of a scene.yaml or one of the scenes of " +
+                           scenes_dir_ + ": " + (names.empty() ? "(none)" : names));
+  }
+  return scenes_.emplace(name_or_file, core::loadScene(file)).first->second;
 }
 
 bool PlannerServices::plan(Plan::Request& req, Plan::Response& res)
@@ -155,18 +256,11 @@ bool PlannerServices::plan(Plan::Request& req, Plan::Response& res)
     request.time_limit = req.time_limit;
     request.seed = req.seed;
     request.use_knowledge = req.use_knowledge;
-    request.parameters = parameters_;
-    for (const auto& setting : req.ompl_parameters)
-    {
-      const auto equals = setting.find('=');
-      if (equals == std::string::npos)
-        throw std::invalid_argument("ompl_parameters: '" + setting + "' is not name=value");
-      request.parameters.ompl_parameters.emplace_back(setting.substr(0, equals), setting.substr(equals + 1));
-    }
+    request.parameters = parametersFor(req);
     request.cancellation = cancellation;
     core::MotionPlanner planner(s, *reasoner_);
     const core::PlanResult result = watchingTheReasoner(*cancellation, [&] { return planner.plan(request); });
-    fillResponse(s, result, res);
+    fillResponse(s, result, req.return_tree, res);
     ROS_INFO("planner: %s %s %s seed %u: %s in %.3f s, %u states, %zu reasoner queries", s.name.c_str(),
              req.planner.c_str(), req.use_knowledge ? "knowledge" : "baseline", req.seed, result.message.c_str(),
              result.planning_time, result.tree_states, result.knowledge.reasoner_queries);
@@ -237,7 +331,8 @@ void PlannerServices::publishPlan(const core::Scene& s, const core::PlanResult& 
     replay_scene_ = &s;
     replay_ = result;
     replay_index_ = 0;
-    replay_timer_ = nh_.createTimer(ros::Duration(parameters_.propagation_step), &PlannerServices::replayStep, this);
+    replay_timer_ = nh_.createTimer(ros::Duration(result.times.size() > 1 ? result.times[1] - result.times[0] : 0.05),
+                                    &PlannerServices::replayStep, this);
   }
 }
 
@@ -252,7 +347,8 @@ void PlannerServices::stop(const std::string& reason)
   const std::lock_guard<std::mutex> wait_for_the_pending_plan(planning_);
 }
 
-void PlannerServices::fillResponse(const core::Scene& s, const core::PlanResult& result, Plan::Response& res) const
+void PlannerServices::fillResponse(const core::Scene& s, const core::PlanResult& result, bool return_tree,
+                                   Plan::Response& res) const
 {
   res.success = result.success;
   res.exact = result.exact;
@@ -279,11 +375,12 @@ void PlannerServices::fillResponse(const core::Scene& s, const core::PlanResult&
     m.valid = r.valid;
     res.regions.push_back(m);
   }
-  for (const auto& [from, to] : result.tree)
-  {
-    res.tree_edges.push_back(point(from));
-    res.tree_edges.push_back(point(to));
-  }
+  if (return_tree)
+    for (const auto& [from, to] : result.tree)
+    {
+      res.tree_edges.push_back(point(from));
+      res.tree_edges.push_back(point(to));
+    }
   if (result.trajectory.empty())
     return;
   const size_t robot = result.robot;

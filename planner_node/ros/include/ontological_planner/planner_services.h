@@ -25,7 +25,8 @@ namespace ontological_planner
  * ~reasoner_wait (20 s), ~reasoner_check_period (0.5 s), ~frame_id (map), ~replay (true), and one per field
  * of core::PlannerParameters, whose defaults hold when it is not set: ~goal_bias, ~heading_bias,
  * ~heading_spread, ~propagation_step, ~min_control_steps, ~max_control_steps, ~projection_cell,
- * ~ompl_parameters (a dictionary of OMPL planner parameters by name).
+ * ~ompl_parameters (a dictionary of OMPL planner parameters by name). They are read at each request (so
+ * `rosparam set` takes effect at the next plan), and a request's `parameters` override them.
  *
  * While a plan runs, the reasoner is checked every ~reasoner_check_period: a reasoner that is gone stops
  * the plan with that reason, in both modes.
@@ -44,6 +45,8 @@ public:
 
 private:
   bool plan(Plan::Request& req, Plan::Response& res);
+  /** The defaults, over them the node's ~parameters read now, over those the request's; throws on a bad one. */
+  core::PlannerParameters parametersFor(const Plan::Request& req) const;
   /** Runs plan while a thread checks the reasoner; cancels it when the reasoner is gone. */
   core::PlanResult watchingTheReasoner(core::PlanCancellation& cancellation,
                                        const std::function<core::PlanResult()>& plan);
@@ -51,7 +54,8 @@ private:
   void publishPlan(const core::Scene& scene, const core::PlanResult& result);
   /** A scene by folder name under ~scenes_dir or by the path of its scene.yaml; each is read once. */
   const core::Scene& scene(const std::string& name_or_file);
-  void fillResponse(const core::Scene& scene, const core::PlanResult& result, Plan::Response& res) const;
+  void fillResponse(const core::Scene& scene, const core::PlanResult& result, bool return_tree,
+                    Plan::Response& res) const;
   visualization_msgs::Marker marker(const std::string& ns, int id, int type) const;
   /** The bodies at poses (Scene::bodies order). */
   visualization_msgs::MarkerArray bodyMarkers(const core::Scene& scene, const std::vector<core::Pose2D>& poses) const;
@@ -62,7 +66,6 @@ private:
   ros::NodeHandle nh_;
   std::string scenes_dir_, default_scene_, frame_id_;
   bool replay_enabled_{true};
-  core::PlannerParameters parameters_;
   std::unique_ptr<RosReasonerClient> reasoner_;
   std::map<std::string, core::Scene> scenes_;
   double reasoner_check_period_{0.5};
