@@ -3,12 +3,13 @@
        The query server's options keep their defaults (reasoner/query_server.pl, option_default/3)
        unless an argument below is given. -->
   <arg name="scene" default="paper_room" doc="scene under scenes/ whose OWL individuals and initial world are loaded"/>
+  <arg name="name" default="reasoner" doc="the node's name: json_prolog makes it a drop-in for KnowRob's clients"/>
   <arg name="query_time_limit" default="" doc="seconds a query (or one incremental solution) may take"/>
   <arg name="idle_timeout" default="" doc="seconds after which an unused open query is finished"/>
   <arg name="max_open_queries" default="" doc="incremental queries open at once"/>
   <arg name="max_solutions" default="" doc="solutions an ALL query may have"/>
   <arg name="max_query_memory" default="" doc="bytes of stack all query engines share"/>
-  <node pkg="ontological_planner" type="reasoner_node" name="reasoner" output="screen" required="true">
+  <node pkg="ontological_planner" type="reasoner_node" name="$(arg name)" output="screen" required="true">
     <param name="module_dir" value="$(find ontological_planner)/reasoner"/>
     <rosparam param="tbox_files" subst_value="true">["$(find ontological_planner)/owl/manipulation.owl"]</rosparam>
     <param name="scene" value="$(find ontological_planner)/scenes/$(arg scene)/scene.yaml"/>

@@ -30,7 +30,7 @@ class RospyClient(unittest.TestCase):
 
     def test_once_and_all_solutions(self):
         self.assertEqual(self.prolog.once("determine_goal_region(X)"), {"X": "car"})
-        self.assertIsNone(self.prolog.once("object_classification(car, fixed, _)"))
+        self.assertEqual(self.prolog.once("object_classification(car, fixed, _)"), [])  # json_prolog's answer
         elements = sorted(s["E"] for s in self.prolog.all_solutions("action_type(car, E, push)"))
         self.assertEqual(elements, ["car_front", "car_rear"])
 

@@ -61,6 +61,7 @@ ReasonerServices::ReasonerServices(ros::NodeHandle& nh)
   }
 
   services_.push_back(nh.advertiseService("query", &ReasonerServices::query, this));
+  services_.push_back(nh.advertiseService("simple_query", &ReasonerServices::query, this));  // json_prolog's name
   services_.push_back(nh.advertiseService("next_solution", &ReasonerServices::nextSolution, this));
   services_.push_back(nh.advertiseService("finish", &ReasonerServices::finish, this));
   services_.push_back(nh.advertiseService("object_classification", &ReasonerServices::objectClassification, this));

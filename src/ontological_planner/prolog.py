@@ -1,10 +1,16 @@
-"""rospy client of the reasoner's json_prolog-compatible services.
+"""rospy client of the reasoner's json_prolog services, with json_prolog's own Python API.
 
     from ontological_planner.prolog import Prolog
-    prolog = Prolog()                       # the node is /reasoner by default
-    for solution in prolog.query("object_classification(O, T, M)"):
+    prolog = Prolog()                       # the reasoner of this namespace (Prolog("json_prolog") for KnowRob's)
+    query = prolog.query("object_classification(O, T, M)")
+    for solution in query.solutions():      # one dict of bindings per solution
         print(solution["O"], solution["T"])
-    prolog.once("determine_goal_region(X)")  # -> {"X": "car"} or None
+    query.finish()
+    prolog.once("determine_goal_region(X)")  # -> {"X": "car"}, or [] when there is none (as json_prolog)
+    prolog.all_solutions("valid_region(car, E, V)")
+
+It talks to `<namespace>/simple_query`, `next_solution` and `finish`, so it works against this package's
+reasoner node and against KnowRob's json_prolog alike.
 """
 import itertools
 import json
@@ -22,14 +28,15 @@ class PrologError(RuntimeError):
 
 
 class PrologQueryHandle:
-    """An open incremental query; iterate it for solutions (dicts), finish() when done early."""
+    """An open query: solutions() yields its solutions (dicts); finish() ends it early (iterating works too)."""
 
     def __init__(self, prolog, query_id):
         self._prolog = prolog
         self.id = query_id
         self._finished = False
 
-    def __iter__(self):
+    def solutions(self):
+        """Yields one dict of bindings per solution, and finishes the query when they run out."""
         try:
             while True:
                 response = self._prolog._next(id=self.id)
@@ -44,6 +51,9 @@ class PrologQueryHandle:
         finally:
             self.finish()
 
+    def __iter__(self):
+        return self.solutions()
+
     def finish(self):
         """Ends the query on the reasoner (idempotent)."""
         if not self._finished:
@@ -52,13 +62,18 @@ class PrologQueryHandle:
 
 
 class Prolog:
-    """Client of a reasoner node's ~query, ~next_solution and ~finish services."""
+    """Client of a reasoner node's ~simple_query, ~next_solution and ~finish services (json_prolog's API).
 
-    def __init__(self, node="reasoner", timeout=10.0):
-        self._node = node.rstrip("/")
-        for name in ("query", "next_solution", "finish"):
-            rospy.wait_for_service(self._node + "/" + name, timeout=timeout)
-        self._query = rospy.ServiceProxy(self._node + "/query", PrologQuery, persistent=True)
+    namespace is the node's name, relative to this node's namespace ("reasoner"), or absolute;
+    name_space is json_prolog's spelling of the same argument.
+    """
+
+    def __init__(self, namespace="reasoner", timeout=10.0, wait_for_services=True, name_space=None):
+        self._node = (name_space or namespace).rstrip("/")
+        if wait_for_services:
+            for name in ("simple_query", "next_solution", "finish"):
+                rospy.wait_for_service(self._node + "/" + name, timeout=timeout)
+        self._query = rospy.ServiceProxy(self._node + "/simple_query", PrologQuery, persistent=True)
         self._next = rospy.ServiceProxy(self._node + "/next_solution", PrologNextSolution, persistent=True)
         self._finish = rospy.ServiceProxy(self._node + "/finish", PrologFinish, persistent=True)
 
@@ -70,18 +85,18 @@ class Prolog:
         return PrologQueryHandle(self, query_id)
 
     def query(self, text):
-        """Opens an incremental query; iterating it yields one dict of bindings per solution."""
+        """Opens an incremental query: its solutions() yield one dict of bindings per solution."""
         return self._open(text, PrologQueryRequest.INCREMENTAL)
 
     def all_solutions(self, text):
         """Every solution, computed at once by the reasoner (ALL_SOLUTIONS mode), as a list of dicts."""
-        return list(self._open(text, PrologQueryRequest.ALL_SOLUTIONS))
+        return list(self._open(text, PrologQueryRequest.ALL_SOLUTIONS).solutions())
 
     def once(self, text):
-        """The first solution as a dict, or None when there is none."""
+        """The first solution as a dict, or [] when there is none (as json_prolog answers)."""
         handle = self.query(text)
         try:
-            return next(iter(handle), None)
+            return next(handle.solutions(), [])
         finally:
             handle.finish()
 
