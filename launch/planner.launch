@@ -1,7 +1,7 @@
 <launch>
   <!-- The smart motion planner: OMPL control planners with ODE in the loop, asking the reasoner for knowledge.
        Every name is relative: in a namespace (ROS_NAMESPACE, or a group ns), it asks that namespace's reasoner. -->
-  <arg name="scene" default="paper_room" doc="scene planned when a request leaves it empty"/>
+  <arg name="scene" default="paper_room" doc="scene planned when a request leaves it empty: a folder under scenes/ or a scene.yaml path"/>
   <arg name="reasoner" default="reasoner" doc="the reasoner node, relative to this namespace"/>
   <arg name="replay" default="true" doc="replay solutions in real time (TF frame per body, markers)"/>
   <node pkg="ontological_planner" type="planner_node" name="planner" output="screen" required="true">

@@ -357,6 +357,8 @@ void PlannerServices::fillResponse(const core::Scene& s, const core::PlanResult&
   res.tree_states = result.tree_states;
   res.reasoner_queries = static_cast<uint32_t>(result.knowledge.reasoner_queries);
   res.cache_hits = static_cast<uint32_t>(result.knowledge.cache_hits);
+  if (result.attempted)
+    res.robot = s.bodies[result.robot].name;
   for (const auto& b : s.bodies)
     res.bodies.push_back(planBody(b));
   res.goal_x = s.goal_x;
