@@ -164,11 +164,11 @@ test(finish_unknown_is_harmless) :-
 
 :- end_tests(query_server).
 
-:- begin_tests(query_server_cache, [setup(load_fixture)]).
+:- begin_tests(query_server_repeats, [setup(load_fixture)]).
 
-test(cached_safe_goal_still_checks_other_goals) :-
+test(a_goal_asked_again_does_not_let_others_through) :-
     qs_open("c1", all, "atom_length(abc, L)", ok, _), qs_finish("c1"),
     qs_open("c2", all, "atom_length(abc, L)", ok, _), qs_finish("c2"),
     qs_open("c3", all, "shell(ls)", error, _).
 
-:- end_tests(query_server_cache).
+:- end_tests(query_server_repeats).

@@ -47,8 +47,12 @@ std::optional<std::array<double, 2>> KnowledgeGoal::heading(const ompl::base::St
 
 double KnowledgeGoal::distanceGoal(const ompl::base::State* state) const
 {
+  return distanceAt(state, posesOf(state));
+}
+
+double KnowledgeGoal::distanceAt(const ompl::base::State* state, const std::vector<Pose2D>& poses) const
+{
   const auto kappa = setup_.propagator().knowledgeOf(state);
-  const auto& poses = posesOf(state);
   return kappa ? guidance_.goalDistance(poses, *kappa) : guidance_.robotDistanceToGoal(poses);
 }
 
@@ -63,11 +67,11 @@ void KnowledgeGoal::rememberIfBest(const ompl::base::State* state, double distan
 
 bool KnowledgeGoal::isSatisfied(const ompl::base::State* state, double* distance) const
 {
-  const double d = distanceGoal(state);
+  const auto& poses = posesOf(state);  // read once: neither kappa nor the validity check touches poses_
+  const double d = distanceAt(state, poses);
   if (distance)
     *distance = d;
   rememberIfBest(state, d);
-  const auto& poses = posesOf(state);
   return guidance_.robotDistanceToGoal(poses) <= 0.0 && guidance_.goalRegionFree(poses);
 }
 

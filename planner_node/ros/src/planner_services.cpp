@@ -298,28 +298,24 @@ core::PlanResult PlannerServices::watchingTheReasoner(core::PlanCancellation& ca
       }
     }
   });
-  core::PlanResult result;
-  try
+  // however plan() ends, the watcher is told and joined
+  struct StopWatcher
   {
-    result = plan();
-  }
-  catch (...)
-  {
+    std::mutex& mutex;
+    std::condition_variable& wake;
+    bool& finished;
+    std::thread& watcher;
+    ~StopWatcher()
     {
-      const std::lock_guard<std::mutex> lock(mutex);
-      finished = true;
+      {
+        const std::lock_guard<std::mutex> lock(mutex);
+        finished = true;
+      }
+      wake.notify_all();
+      watcher.join();
     }
-    wake.notify_all();
-    watcher.join();
-    throw;
-  }
-  {
-    const std::lock_guard<std::mutex> lock(mutex);
-    finished = true;
-  }
-  wake.notify_all();
-  watcher.join();
-  return result;
+  } stop{mutex, wake, finished, watcher};
+  return plan();
 }
 
 void PlannerServices::publishPlan(const core::Scene& s, const core::PlanResult& result)

@@ -48,6 +48,8 @@ public:
   const PushGuidance& guidance() const { return guidance_; }
 
 private:
+  /** distanceGoal of state, whose poses are given. */
+  double distanceAt(const ompl::base::State* state, const std::vector<Pose2D>& poses) const;
   /** Reads the poses of state into poses_. */
   const std::vector<Pose2D>& posesOf(const ompl::base::State* state) const;
   /** Keeps state as the best one when its goal distance is the lowest so far and it is valid. */
