@@ -9,7 +9,8 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp roslib std_msgs geometry_msgs nav_msgs visualization_msgs tf2_ros message_generation)
+  roscpp roslib std_msgs geometry_msgs nav_msgs visualization_msgs tf2_ros tf2_msgs actionlib actionlib_msgs
+  message_generation)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SWIPL REQUIRED swipl)
 find_package(urdfdom REQUIRED)
@@ -27,7 +28,16 @@ add_service_files(DIRECTORY srv FILES
   ManipulationRegions.srv TaskKnowledge.srv UpdateWorld.srv LoadScene.srv Plan.srv)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs nav_msgs)
 
-catkin_package(CATKIN_DEPENDS message_runtime roscpp std_msgs geometry_msgs nav_msgs visualization_msgs tf2_ros)
+# Headers of the reasoner's library name SWI-Prolog's (its library is found by the dynamic linker).
+set(swipl_headers_INCLUDE_DIRS ${SWIPL_INCLUDE_DIRS})
+# Another package uses the core with find_package(catkin REQUIRED COMPONENTS ontological_planner): the headers of
+# the core (ROS-free), of the in-process Prolog reasoner and of the ROS layer, and their libraries.
+catkin_package(
+  INCLUDE_DIRS planner_node/core/include planner_node/ros/include reasoner/include
+  LIBRARIES op_core op_scene op_reasoning op_ros
+  CATKIN_DEPENDS message_runtime roscpp std_msgs geometry_msgs nav_msgs visualization_msgs tf2_ros tf2_msgs actionlib
+    actionlib_msgs
+  DEPENDS OMPL swipl_headers)
 
 # ---------------------------------------------------------------- the core's reasoner interface (header-only)
 add_library(op_reasoner_interface INTERFACE)
@@ -101,13 +111,25 @@ add_executable(plan_once test/benchmark/plan_once.cpp)
 target_include_directories(plan_once PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(plan_once op_core op_reasoning ${catkin_LIBRARIES})
 
-catkin_install_python(PROGRAMS scripts/query scripts/reasoner_soak
+# ---------------------------------------------------------------- install space: programs, libraries, headers, data
+# make's workspace links the package's entries: install copies the files from where they are, not the links.
+get_filename_component(PACKAGE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/package.xml" REALPATH)
+get_filename_component(PACKAGE_FILES "${PACKAGE_FILES}" DIRECTORY)
+catkin_install_python(PROGRAMS scripts/plan scripts/plot_plan scripts/query scripts/reasoner_soak
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(TARGETS reasoner_node planner_node plan_once reasoner_benchmark propagation_benchmark formulate_ontology op_reasoning op_scene op_core op_ros
-  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+install(TARGETS reasoner_node planner_node plan_once formulate_ontology
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS op_reasoning op_scene op_core op_ros
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-install(DIRECTORY launch owl reasoner scenes config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY ${PACKAGE_FILES}/planner_node/core/include/ ${PACKAGE_FILES}/planner_node/ros/include/
+  ${PACKAGE_FILES}/reasoner/include/
+  DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION}
+  PATTERN "*_services.h" EXCLUDE)
+install(DIRECTORY ${PACKAGE_FILES}/reasoner/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/reasoner
+  FILES_MATCHING PATTERN "*.pl" PATTERN "test_*.pl" EXCLUDE PATTERN "src" EXCLUDE PATTERN "include" EXCLUDE)
+install(DIRECTORY ${PACKAGE_FILES}/launch ${PACKAGE_FILES}/owl ${PACKAGE_FILES}/scenes ${PACKAGE_FILES}/config
+  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 # ---------------------------------------------------------------- tests
 if(CATKIN_ENABLE_TESTING)
@@ -132,6 +154,12 @@ if(CATKIN_ENABLE_TESTING)
     COMMAND "swipl ${CMAKE_CURRENT_SOURCE_DIR}/test/run_plunit.pl ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/plunit-reasoner.xml")
   catkin_run_tests_target(owl rdflib owl-rdflib.xml
     COMMAND "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/test_owl_rdflib.py ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/owl-rdflib.xml")
+
+  catkin_run_tests_target(dependencies rosdep dependencies-rosdep.xml
+    COMMAND "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/test_dependencies.py ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/dependencies-rosdep.xml")
+
+  catkin_run_tests_target(install space install-space.xml
+    COMMAND "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/test_install_space.py ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/install-space.xml")
 
   catkin_run_tests_target(benchmark smoke benchmark-smoke.xml
     COMMAND "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/test_benchmark_smoke.py ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/benchmark-smoke.xml"

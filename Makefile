@@ -7,7 +7,7 @@ WS := $(ROOT)/.build/ws
 OUT := $(ROOT)/.build/demo
 ENV := export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$$PATH; source $(WS)/devel/setup.bash
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
-DEB_PACKAGES := $(shell grep -v '^\#' $(ROOT)/config/debian-packages.txt)
+DEB_PACKAGES := $(shell sed 's/\#.*//' $(ROOT)/config/debian-packages.txt)
 JOBS ?= 2
 BUILD_TYPE ?= Release
 PKG := $(WS)/src/ontological_planner

@@ -10,9 +10,23 @@
   <maintainer email="maintainers@ontological-planner.org">ontological_planner maintainers</maintainer>
   <license>BSD-3-Clause</license>
 
+  <!-- Every dependency by its rosdep key. Keys of ROS packages resolve through Debian's own rosdep data
+       (/usr/share/python3-rosdep2/debian.yaml); the others are rosdistro's base.yaml/python.yaml keys, and
+       config/rosdep.yaml resolves them on Debian 12 for a machine that cannot run `rosdep update`.
+       test/test_dependencies.py checks that these keys and config/debian-packages.txt agree. -->
   <buildtool_depend>catkin</buildtool_depend>
+  <buildtool_depend>cmake</buildtool_depend>
+  <buildtool_depend>pkg-config</buildtool_depend>
+  <buildtool_depend>python3-catkin-pkg</buildtool_depend>
 
   <build_depend>message_generation</build_depend>
+  <build_depend>eigen</build_depend>
+  <build_depend>yaml-cpp</build_depend>
+  <build_depend>urdfdom</build_depend>
+  <build_depend>libboost-serialization-dev</build_depend>
+  <build_depend>libboost-filesystem-dev</build_depend>
+  <build_depend>libboost-system-dev</build_depend>
+
   <depend>roscpp</depend>
   <depend>roslib</depend>
   <depend>std_msgs</depend>
@@ -20,9 +34,26 @@
   <depend>nav_msgs</depend>
   <depend>visualization_msgs</depend>
   <depend>tf2_ros</depend>
+  <depend>tf2_msgs</depend>
+  <depend>actionlib</depend>
+  <depend>actionlib_msgs</depend>
+  <depend>ompl</depend>
+  <depend>opende</depend>
   <depend>swi-prolog</depend>
+
   <exec_depend>message_runtime</exec_depend>
   <exec_depend>rospy</exec_depend>
+  <exec_depend>roslaunch</exec_depend>
+  <exec_depend>rosout</exec_depend>
+  <exec_depend>rosbash</exec_depend>
+  <exec_depend>rospack</exec_depend>
+  <exec_depend>rosparam</exec_depend>
+  <exec_depend>rosservice</exec_depend>
+  <exec_depend>rostopic</exec_depend>
+  <exec_depend>rosnode</exec_depend>
+  <exec_depend>rviz</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>xvfb</exec_depend>
 
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>

@@ -100,6 +100,8 @@ class MotionPlanner
 {
 public:
   MotionPlanner(const Scene& scene, Reasoner& reasoner) : scene_(scene), reasoner_(reasoner) {}
+  /** The planner keeps a reference to the scene: a temporary one would be gone before the first plan. */
+  MotionPlanner(Scene&& scene, Reasoner& reasoner) = delete;
 
   /** \brief Plans; bad requests and reasoner failures give success=false with a message (no throw). */
   PlanResult plan(const PlanRequest& request);
