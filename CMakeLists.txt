@@ -26,7 +26,8 @@ add_service_files(DIRECTORY srv FILES
   PrologQuery.srv PrologNextSolution.srv PrologFinish.srv
   ObjectClassification.srv ActionType.srv DetermineGoalRegion.srv ValidRegion.srv
   ManipulationRegions.srv TaskKnowledge.srv UpdateWorld.srv LoadScene.srv Plan.srv)
-generate_messages(DEPENDENCIES std_msgs geometry_msgs nav_msgs)
+add_action_files(DIRECTORY action FILES Plan.action)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs nav_msgs actionlib_msgs)
 
 # Headers of the reasoner's library name SWI-Prolog's (its library is found by the dynamic linker).
 set(swipl_headers_INCLUDE_DIRS ${SWIPL_INCLUDE_DIRS})
@@ -174,5 +175,6 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/node_faults.test DEPENDENCIES reasoner_node planner_node ${PROJECT_NAME}_generate_messages_py)
   add_rostest(test/namespaces.test DEPENDENCIES reasoner_node planner_node ${PROJECT_NAME}_generate_messages_py)
   add_rostest(test/json_prolog.test DEPENDENCIES reasoner_node ${PROJECT_NAME}_generate_messages_py)
+  add_rostest(test/plan_action.test DEPENDENCIES reasoner_node planner_node ${PROJECT_NAME}_generate_messages_py)
   add_rostest(test/tutorial.test DEPENDENCIES reasoner_node planner_node ${PROJECT_NAME}_generate_messages_py)
 endif()

@@ -301,3 +301,41 @@ TEST(MotionPlanner, ThePlanDescribesItsStart)
     EXPECT_NEAR(std::abs(region.world.cx - 1.2), 0.5 + 0.25, 1e-9) << region.element;  // half length + half depth
   }
 }
+
+TEST(MotionPlanner, ProgressFollowsTheTreeAndNamesTheStep)
+{
+  MotionPlanner planner(paperRoom(), reasoner());
+  PlanRequest request;
+  request.planner = "KPIECE1";
+  request.progress = std::make_shared<PlanProgress>();
+  EXPECT_FALSE(request.progress->snapshot().planning);
+  const auto result = planner.plan(request);
+  ASSERT_TRUE(result.success) << result.message;
+  const auto progress = request.progress->snapshot();
+  EXPECT_FALSE(progress.planning);
+  EXPECT_NEAR(progress.elapsed, result.planning_time, 0.05);
+  // every state of the tree was tested against the goal once (the start too; the solution's last state maybe twice)
+  EXPECT_GE(progress.tree_states + 1, result.tree_states);
+  EXPECT_LE(progress.tree_states, result.tree_states + 2);
+  EXPECT_DOUBLE_EQ(progress.best_goal_distance, 0.0);  // the goal was reached
+  EXPECT_EQ(progress.manipulation_step, "reach the goal");
+
+  PlanRequest same = request;  // watching the tree grow does not change it
+  same.progress.reset();
+  EXPECT_EQ(planner.plan(same).tree_states, result.tree_states);
+}
+
+TEST(MotionPlanner, ProgressOfAPlanThatCannotReachTheGoalShowsThePush)
+{
+  MotionPlanner planner(paperRoom(), reasoner());
+  PlanRequest request;
+  request.planner = "RRT";
+  request.time_limit = 0.002;  // far too short to push the car off the goal (a solution takes ~80 states)
+  request.progress = std::make_shared<PlanProgress>();
+  const auto result = planner.plan(request);
+  ASSERT_FALSE(result.success);
+  const auto progress = request.progress->snapshot();
+  EXPECT_GT(progress.best_goal_distance, 0.0);
+  EXPECT_EQ(progress.manipulation_step.rfind("push 'car' from car_", 0), 0u) << progress.manipulation_step;
+  EXPECT_GT(progress.tree_states, 0u);
+}

@@ -131,3 +131,28 @@ TEST(PushGuidance, ThePushIntoTheWallIsObstructed)
   EXPECT_EQ(choice->region, g.region("car", false));  // the robot is sent round to the front
   EXPECT_EQ(g.xi.statistics().mismatches, 0u);
 }
+
+TEST(PushGuidance, TheManipulationStepIsSaidInWords)
+{
+  Guided g(paperRoom());
+  const auto west = g.with("robot", -2.2, -1.2);
+  const std::string step = g.guidance.manipulationStep(west, g.kappa(west).get());
+  EXPECT_EQ(step.rfind("push 'car' from car_", 0), 0u) << step;
+  EXPECT_NE(step.find("0.85 m to clear the goal"), std::string::npos) << step;  // half car length + goal radius
+  EXPECT_EQ(g.guidance.manipulationStep(west, nullptr), "reach the goal");   // the baseline
+  const auto cleared = g.with("car", -0.5, 0.6);
+  EXPECT_EQ(g.guidance.manipulationStep(cleared, g.kappa(cleared).get()), "reach the goal");
+}
+
+TEST(PushGuidance, AnOccupierWithoutAValidRegionIsNamed)
+{
+  Guided g(paperRoom());
+  // a wall moved into each of the car's regions: neither is valid (rule 4)
+  const size_t car = bodyIndex(paperRoom(), "car");
+  const PlanarBox front = toWorld(g.start[car], g.knowledge.regions[g.region("car", false)].local);
+  const PlanarBox rear = toWorld(g.start[car], g.knowledge.regions[g.region("car", true)].local);
+  auto poses = g.with("wall_east", front.cx, front.cy);
+  poses[bodyIndex(paperRoom(), "wall_west")] = {rear.cx, rear.cy, 0.0};
+  EXPECT_EQ(g.guidance.manipulationStep(poses, g.kappa(poses).get()),
+            "free the goal: 'car' has no valid manipulation region");
+}

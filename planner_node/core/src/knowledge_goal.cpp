@@ -4,13 +4,15 @@
 
 namespace ontological_planner::core
 {
-KnowledgeGoal::KnowledgeGoal(const ompl::base::SpaceInformationPtr& si, PlanningSetup& setup, unsigned int seed)
+KnowledgeGoal::KnowledgeGoal(const ompl::base::SpaceInformationPtr& si, PlanningSetup& setup, unsigned int seed,
+                             PlanProgress* progress)
   : ompl::base::GoalSampleableRegion(si)
   , setup_(setup)
   , guidance_(setup.scene(), setup.knowledge())
   , robot_x_(static_cast<unsigned int>(setup.stateSpace().positionIndex(setup.knowledge().robot)))
   , best_(si->allocState())
   , best_distance_(std::numeric_limits<double>::infinity())
+  , progress_(progress)
 {
   setThreshold(0.0);
   rng_.setLocalSeed(seed);
@@ -72,6 +74,12 @@ bool KnowledgeGoal::isSatisfied(const ompl::base::State* state, double* distance
   if (distance)
     *distance = d;
   rememberIfBest(state, d);
+  if (progress_)
+  {
+    progress_->stateAdded();
+    if (progress_->improves(d))
+      progress_->improved(d, guidance_.manipulationStep(poses, setup_.propagator().knowledgeOf(state).get()));
+  }
   return guidance_.robotDistanceToGoal(poses) <= 0.0 && guidance_.goalRegionFree(poses);
 }
 

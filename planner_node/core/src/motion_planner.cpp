@@ -186,7 +186,7 @@ void MotionPlanner::setUpProblem(PlanningSetup& setup, const PlanRequest& reques
   auto& ss = setup.simpleSetup();
   const auto& si = setup.spaceInformation();
   ss.setStartState(setup.initialState());
-  const auto goal = std::make_shared<KnowledgeGoal>(si, setup, request.seed);
+  const auto goal = std::make_shared<KnowledgeGoal>(si, setup, request.seed, request.progress.get());
   ss.setGoal(goal);
   if (setup.instantiator())
   {
@@ -210,7 +210,11 @@ ompl::base::PlannerStatus MotionPlanner::growTree(PlanningSetup& setup, const Pl
                                                   PlanResult& result)
 {
   const auto start = std::chrono::steady_clock::now();
+  if (request.progress)
+    request.progress->started();
   const ompl::base::PlannerStatus status = setup.simpleSetup().solve(terminationCondition(request));
+  if (request.progress)
+    request.progress->finished();
   result.planning_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.exact = status == ompl::base::PlannerStatus::EXACT_SOLUTION;
   if (setup.instantiator())

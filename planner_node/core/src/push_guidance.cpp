@@ -1,6 +1,7 @@
 #include "ontological_planner/push_guidance.h"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace ontological_planner::core
@@ -130,6 +131,21 @@ std::array<double, 2> PushGuidance::detourAround(const Pose2D& body, const Plana
       }
     }
   return best;
+}
+
+std::string PushGuidance::manipulationStep(const std::vector<Pose2D>& poses, const InstantiatedKnowledge* kappa) const
+{
+  const auto occupant = kappa ? constrainedGoalOccupant(knowledge_, *kappa) : std::nullopt;
+  if (!occupant)
+    return "reach the goal";
+  const std::string body = "'" + scene_.bodies[*occupant].name + "'";
+  const auto choice = choosePush(poses, *kappa);
+  if (!choice)
+    return "free the goal: " + body + " has no valid manipulation region";
+  char remaining[32];
+  std::snprintf(remaining, sizeof remaining, "%.2f", remainingPush(poses, choice->region));
+  return "push " + body + " from " + knowledge_.regions[choice->region].element + " (" + remaining +
+         " m to clear the goal)";
 }
 
 std::array<double, 2> PushGuidance::heading(const std::vector<Pose2D>& poses, const InstantiatedKnowledge& kappa) const

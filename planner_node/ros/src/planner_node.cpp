@@ -14,7 +14,7 @@ int main(int argc, char** argv)
     const std::string stopping = "the planner is shutting down";
     signals.onSignal([&services, &stopping](int) { services.stop(stopping); });
     ROS_INFO("planner: ready");
-    ros::AsyncSpinner spinner(2);  // replay and markers keep going while a plan is computed
+    ros::AsyncSpinner spinner(4);  // replay, markers, action goals and refusals keep going while a service call plans
     spinner.start();
     while (ros::ok() && !signals.received())
       ros::WallDuration(0.05).sleep();

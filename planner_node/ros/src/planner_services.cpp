@@ -3,19 +3,21 @@
 #include <geometry_msgs/TransformStamped.h>
 #include <ros/package.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <filesystem>
 #include <set>
 #include <limits>
 #include <stdexcept>
-#include <condition_variable>
-#include <thread>
 
 namespace ontological_planner
 {
 namespace
 {
+const std::string kCancelledByTheClient = "cancelled by the client";
+
 geometry_msgs::Quaternion yawQuaternion(double yaw)
 {
   geometry_msgs::Quaternion q;
@@ -148,6 +150,25 @@ std::pair<std::string, std::string> nameAndValue(const std::string& setting, con
   return {setting.substr(0, equals), setting.substr(equals + 1)};
 }
 
+/**
+ * The message of another type with the same fields (the action's goal and the service's request, its result
+ * and the response): the same bytes on the wire, so one is read from the other's serialization.
+ */
+template <typename To, typename From>
+To sameFields(const From& from)
+{
+  static_assert(ros::message_traits::MD5Sum<To>::static_value1 == ros::message_traits::MD5Sum<From>::static_value1 &&
+                    ros::message_traits::MD5Sum<To>::static_value2 == ros::message_traits::MD5Sum<From>::static_value2,
+                "action/Plan.action must repeat the fields of srv/Plan.srv");
+  std::vector<uint8_t> bytes(ros::serialization::serializationLength(from));
+  ros::serialization::OStream out(bytes.data(), static_cast<uint32_t>(bytes.size()));
+  ros::serialization::serialize(out, from);
+  To to;
+  ros::serialization::IStream in(bytes.data(), static_cast<uint32_t>(bytes.size()));
+  ros::serialization::deserialize(in, to);
+  return to;
+}
+
 bool moved(const core::PlanResult& result, size_t body)
 {
   const auto& first = result.trajectory.front()[body];
@@ -175,7 +196,16 @@ PlannerServices::PlannerServices(ros::NodeHandle& nh) : nh_(nh)
   robot_path_pub_ = nh.advertise<nav_msgs::Path>("robot_path", 1, true);
   markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("markers", 1, true);
   plan_markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("plan_markers", 1, true);
+  nh.param("max_queued_goals", max_queued_goals_, max_queued_goals_);
+  if (max_queued_goals_ < 0)
+    throw core::ReasonerError("parameter ~max_queued_goals: a non-negative number of goals expected");
   plan_service_ = nh.advertiseService("plan", &PlannerServices::plan, this);
+  plan_action_ = std::make_unique<PlanActionServer>(
+      nh, "plan", [this](GoalHandle goal) { goalReceived(goal); }, [this](GoalHandle goal) { cancelRequested(goal); },
+      false);
+  worker_ = std::thread([this] { planQueuedGoals(); });
+  feedback_timer_ = nh.createWallTimer(ros::WallDuration(kFeedbackPeriod), &PlannerServices::publishFeedback, this);
+  plan_action_->start();
 }
 
 core::PlannerParameters PlannerServices::parametersFor(const Plan::Request& req) const
@@ -238,16 +268,50 @@ const core::Scene& PlannerServices::scene(const std::string& name_or_file)
   return scenes_.emplace(name_or_file, core::loadScene(file)).first->second;
 }
 
+std::optional<std::string> PlannerServices::busyReason() const
+{
+  if (!stop_reason_.empty())
+    return stop_reason_;
+  if (!busy_ && queued_goals_.empty())
+    return std::nullopt;
+  char elapsed[32] = "";
+  if (active_progress_)
+    std::snprintf(elapsed, sizeof elapsed, " for %.1f s", active_progress_->snapshot().elapsed);
+  return std::string("the planner is busy: another plan has been running") + elapsed + ", " +
+         std::to_string(queued_goals_.size()) + " goal(s) of the plan action queued; ask again later, or send the " +
+         "request as a goal of the plan action, which queues it";
+}
+
 bool PlannerServices::plan(Plan::Request& req, Plan::Response& res)
 {
-  std::lock_guard<std::mutex> lock(planning_);
   const auto cancellation = std::make_shared<core::PlanCancellation>();
   {
-    const std::lock_guard<std::mutex> active_lock(active_mutex_);
-    if (!stop_reason_.empty())
-      cancellation->cancel(stop_reason_);
-    active_ = cancellation;
+    const std::lock_guard<std::mutex> lock(state_mutex_);
+    if (const auto reason = busyReason())
+    {
+      res.success = false;
+      res.message = *reason;
+      ROS_WARN("planner: refused a plan request: %s", reason->c_str());
+      return true;
+    }
+    busy_ = true;
+    active_cancellation_ = cancellation;
   }
+  res = runPlan(req, cancellation, nullptr);
+  {
+    const std::lock_guard<std::mutex> lock(state_mutex_);
+    busy_ = false;
+    active_cancellation_.reset();
+  }
+  state_changed_.notify_all();
+  return true;
+}
+
+Plan::Response PlannerServices::runPlan(const Plan::Request& req,
+                                        const std::shared_ptr<core::PlanCancellation>& cancellation,
+                                        const std::shared_ptr<core::PlanProgress>& progress)
+{
+  Plan::Response res;
   try
   {
     const core::Scene& s = scene(req.scene.empty() ? default_scene_ : req.scene);
@@ -258,6 +322,7 @@ bool PlannerServices::plan(Plan::Request& req, Plan::Response& res)
     request.use_knowledge = req.use_knowledge;
     request.parameters = parametersFor(req);
     request.cancellation = cancellation;
+    request.progress = progress;
     core::MotionPlanner planner(s, *reasoner_);
     const core::PlanResult result = watchingTheReasoner(*cancellation, [&] { return planner.plan(request); });
     fillResponse(s, result, req.return_tree, res);
@@ -273,9 +338,109 @@ bool PlannerServices::plan(Plan::Request& req, Plan::Response& res)
     res.message = e.what();
     ROS_WARN("planner: %s", e.what());
   }
-  const std::lock_guard<std::mutex> active_lock(active_mutex_);
-  active_.reset();
-  return true;
+  return res;
+}
+
+void PlannerServices::goalReceived(GoalHandle goal)
+{
+  const std::lock_guard<std::mutex> lock(state_mutex_);
+  std::string refusal = stop_reason_;
+  if (refusal.empty() && static_cast<int>(queued_goals_.size()) >= max_queued_goals_)
+    refusal = "the queue is full: " + std::to_string(queued_goals_.size()) +
+              " goals wait (~max_queued_goals); send this one when one of them is done";
+  if (!refusal.empty())
+  {
+    PlanResult result;
+    result.message = refusal;
+    goal.setRejected(result, refusal);  // the action server's lock is this thread's already
+    return;
+  }
+  queued_goals_.push_back(goal);
+  state_changed_.notify_all();
+}
+
+void PlannerServices::cancelRequested(GoalHandle goal)
+{
+  const std::lock_guard<std::mutex> lock(state_mutex_);
+  if (active_goal_ && *active_goal_ == goal)
+  {
+    active_cancellation_->cancel(kCancelledByTheClient);
+    return;
+  }
+  const auto queued = std::find(queued_goals_.begin(), queued_goals_.end(), goal);
+  if (queued == queued_goals_.end())
+    return;
+  queued_goals_.erase(queued);
+  PlanResult result;
+  result.message = kCancelledByTheClient + " while queued";
+  goal.setCanceled(result, result.message);
+}
+
+void PlannerServices::planQueuedGoals()
+{
+  std::unique_lock<std::mutex> lock(state_mutex_);
+  while (true)
+  {
+    state_changed_.wait(lock, [&] { return !stop_reason_.empty() || (!busy_ && !queued_goals_.empty()); });
+    if (!stop_reason_.empty())
+      return;
+    GoalHandle goal = queued_goals_.front();
+    queued_goals_.pop_front();
+    const auto cancellation = std::make_shared<core::PlanCancellation>();
+    const auto progress = std::make_shared<core::PlanProgress>();
+    busy_ = true;
+    active_goal_ = goal;
+    active_cancellation_ = cancellation;
+    active_progress_ = progress;
+    lock.unlock();
+
+    goal.setAccepted("planning");
+    const Plan::Response response = runPlan(sameFields<Plan::Request>(*goal.getGoal()), cancellation, progress);
+    const PlanResult result = sameFields<PlanResult>(response);
+    if (cancellation->cancelled() && cancellation->reason() == kCancelledByTheClient)
+      goal.setCanceled(result, response.message);
+    else if (response.success)
+      goal.setSucceeded(result, response.message);
+    else
+      goal.setAborted(result, response.message);
+
+    lock.lock();
+    busy_ = false;
+    active_goal_.reset();
+    active_cancellation_.reset();
+    active_progress_.reset();
+    state_changed_.notify_all();
+  }
+}
+
+void PlannerServices::publishFeedback(const ros::WallTimerEvent&)
+{
+  std::vector<std::pair<GoalHandle, PlanFeedback>> feedback;
+  {
+    const std::lock_guard<std::mutex> lock(state_mutex_);
+    if (active_goal_ && active_progress_)
+    {
+      const core::PlanProgress::Snapshot progress = active_progress_->snapshot();
+      PlanFeedback f;
+      f.state = "planning";
+      f.elapsed = progress.elapsed;
+      f.tree_states = progress.tree_states;
+      f.best_goal_distance = std::isfinite(progress.best_goal_distance) ? progress.best_goal_distance : -1.0;
+      f.manipulation_step = progress.manipulation_step;
+      feedback.emplace_back(*active_goal_, f);
+    }
+    uint32_t ahead = busy_ ? 1 : 0;
+    for (const auto& goal : queued_goals_)
+    {
+      PlanFeedback f;
+      f.state = "queued";
+      f.goals_ahead = ahead++;
+      f.best_goal_distance = -1.0;
+      feedback.emplace_back(goal, f);
+    }
+  }
+  for (auto& [goal, f] : feedback)  // outside state_mutex_: the action server takes its own lock
+    goal.publishFeedback(f);
 }
 
 core::PlanResult PlannerServices::watchingTheReasoner(core::PlanCancellation& cancellation,
@@ -334,13 +499,31 @@ void PlannerServices::publishPlan(const core::Scene& s, const core::PlanResult& 
 
 void PlannerServices::stop(const std::string& reason)
 {
+  std::deque<GoalHandle> queued;
   {
-    const std::lock_guard<std::mutex> active_lock(active_mutex_);
-    stop_reason_ = reason;
-    if (active_)
-      active_->cancel(reason);
+    std::unique_lock<std::mutex> lock(state_mutex_);
+    if (stop_reason_.empty())
+      stop_reason_ = reason;
+    if (active_cancellation_)
+      active_cancellation_->cancel(stop_reason_);
+    queued.swap(queued_goals_);
+    state_changed_.notify_all();
+    state_changed_.wait(lock, [&] { return !busy_; });  // the pending request has been answered
   }
-  const std::lock_guard<std::mutex> wait_for_the_pending_plan(planning_);
+  for (auto& goal : queued)  // outside state_mutex_: the action server takes its own lock
+  {
+    PlanResult result;
+    result.message = reason;
+    goal.setCanceled(result, reason);
+  }
+  if (worker_.joinable())
+    worker_.join();
+  feedback_timer_.stop();
+}
+
+PlannerServices::~PlannerServices()
+{
+  stop("the planner is shutting down");
 }
 
 void PlannerServices::fillResponse(const core::Scene& s, const core::PlanResult& result, bool return_tree,

@@ -1,6 +1,7 @@
 #ifndef ONTOLOGICAL_PLANNER_KNOWLEDGE_GOAL_H
 #define ONTOLOGICAL_PLANNER_KNOWLEDGE_GOAL_H
 
+#include "ontological_planner/plan_progress.h"
 #include "ontological_planner/planning_setup.h"
 #include "ontological_planner/push_guidance.h"
 
@@ -27,7 +28,9 @@ namespace ontological_planner::core
 class KnowledgeGoal : public ompl::base::GoalSampleableRegion
 {
 public:
-  KnowledgeGoal(const ompl::base::SpaceInformationPtr& si, PlanningSetup& setup, unsigned int seed);
+  /** progress, when given, learns of every state tested and of each better one (with its manipulation step). */
+  KnowledgeGoal(const ompl::base::SpaceInformationPtr& si, PlanningSetup& setup, unsigned int seed,
+                PlanProgress* progress = nullptr);
   ~KnowledgeGoal() override;
 
   /**
@@ -62,6 +65,7 @@ private:
   mutable ompl::RNG rng_;
   mutable ompl::base::State* best_;
   mutable double best_distance_;
+  PlanProgress* progress_;
 };
 
 }  // namespace ontological_planner::core

@@ -51,6 +51,7 @@ struct PlanRequest
   bool use_knowledge{true};
   PlannerParameters parameters;
   std::shared_ptr<const PlanCancellation> cancellation;  ///< none: the plan runs to its time limit or solution
+  std::shared_ptr<PlanProgress> progress;                ///< none: nobody watches the tree grow
 };
 
 /** \brief A manipulation region as it stood at the start of a plan (for whoever draws the plan). */

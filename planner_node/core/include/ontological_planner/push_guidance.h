@@ -6,6 +6,7 @@
 
 #include <array>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace ontological_planner::core
@@ -66,6 +67,12 @@ public:
    * push (the inverse of the region's face normal) once inside it; towards the goal when there is none.
    */
   std::array<double, 2> heading(const std::vector<Pose2D>& poses, const InstantiatedKnowledge& kappa) const;
+  /**
+   * \brief In words, the manipulation step the guidance leads to at poses: "push 'car' from car_rear (0.42 m
+   * to clear the goal)", "free the goal: 'car' has no valid manipulation region", "reach the goal". Without
+   * kappa (the baseline) always "reach the goal".
+   */
+  std::string manipulationStep(const std::vector<Pose2D>& poses, const InstantiatedKnowledge* kappa) const;
 
   /** \brief Margin (m) beyond the push that clears the goal that the pushed body needs free. */
   static constexpr double kPushClearance = 0.05;

@@ -4,20 +4,26 @@
 #include "ontological_planner/motion_planner.h"
 #include "ontological_planner/ros_reasoner_client.h"
 
+#include <actionlib/server/action_server.h>
 #include <ontological_planner/Plan.h>
+#include <ontological_planner/PlanAction.h>
 #include <ros/ros.h>
 #include <tf2_ros/transform_broadcaster.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <condition_variable>
+#include <deque>
 #include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
+#include <thread>
 
 namespace ontological_planner
 {
 /**
- * \brief ROS face of the smart motion planner: the ~plan service, rviz output (paths; ~plan_markers with
+ * \brief ROS face of the smart motion planner: the ~plan service and the ~plan action, rviz output (paths; ~plan_markers with
  * bodies, goal region, manipulation regions coloured by validity and the explored tree; ~markers with
  * the bodies as replayed) and a real-time replay of the solution with a TF frame per body.
  *
@@ -30,6 +36,12 @@ namespace ontological_planner
  *
  * While a plan runs, the reasoner is checked every ~reasoner_check_period: a reasoner that is gone stops
  * the plan with that reason, in both modes.
+ *
+ * One plan at a time (the reasoner holds one world state). The action (ontological_planner/PlanAction: goal =
+ * the service's request, result = its response) queues goals, up to ~max_queued_goals (8), in the order they
+ * came; every goal, queued or planned, gets feedback every kFeedbackPeriod; a cancelled goal stops planning at
+ * the planner's next iteration. A service call while another plan runs or goals wait is refused with a
+ * message saying so (a service cannot say that it waits).
  */
 class PlannerServices
 {
@@ -42,9 +54,29 @@ public:
    * way; returns once the pending request has been answered. Thread-safe.
    */
   void stop(const std::string& reason);
+  ~PlannerServices();
+
+  /** \brief How often goals of the action get feedback (s). */
+  static constexpr double kFeedbackPeriod = 0.25;
 
 private:
+  using PlanActionServer = actionlib::ActionServer<PlanAction>;
+  using GoalHandle = PlanActionServer::GoalHandle;
+
+  /** The ~plan service: plans now, or refuses when the planner is busy. */
   bool plan(Plan::Request& req, Plan::Response& res);
+  /** One plan: the request against its scene, watched by cancellation (and progress, if given). */
+  Plan::Response runPlan(const Plan::Request& req, const std::shared_ptr<core::PlanCancellation>& cancellation,
+                         const std::shared_ptr<core::PlanProgress>& progress);
+  /** Action callbacks: a new goal is queued (or rejected); a cancelled one is stopped or taken off the queue. */
+  void goalReceived(GoalHandle goal);
+  void cancelRequested(GoalHandle goal);
+  /** The worker thread: plans the queued goals one after the other. */
+  void planQueuedGoals();
+  /** Feedback to every goal of the action: the planned one's progress, the queued ones' places. */
+  void publishFeedback(const ros::WallTimerEvent&);
+  /** Why the planner cannot plan now (busy, shutting down), or nothing; under state_mutex_. */
+  std::optional<std::string> busyReason() const;
   /** The defaults, over them the node's ~parameters read now, over those the request's; throws on a bad one. */
   core::PlannerParameters parametersFor(const Plan::Request& req) const;
   /** Runs plan while a thread checks the reasoner; cancels it when the reasoner is gone. */
@@ -69,12 +101,21 @@ private:
   std::unique_ptr<RosReasonerClient> reasoner_;
   std::map<std::string, core::Scene> scenes_;
   double reasoner_check_period_{0.5};
-  std::mutex planning_;  ///< one plan at a time: the reasoner holds one world state
-  std::mutex active_mutex_;
-  std::shared_ptr<core::PlanCancellation> active_;  ///< of the plan in progress
-  std::string stop_reason_;                         ///< set by stop(): every plan is refused with it
+  int max_queued_goals_{8};
+
+  mutable std::mutex state_mutex_;  ///< guards what follows, up to the worker
+  std::condition_variable state_changed_;
+  bool busy_{false};                                              ///< a plan runs (service or action)
+  std::shared_ptr<core::PlanCancellation> active_cancellation_;   ///< of the plan in progress
+  std::shared_ptr<core::PlanProgress> active_progress_;           ///< of the plan in progress
+  std::optional<GoalHandle> active_goal_;                         ///< the goal planned now, if the plan is one
+  std::deque<GoalHandle> queued_goals_;
+  std::string stop_reason_;  ///< set by stop(): every plan is refused with it
+  std::thread worker_;
 
   ros::ServiceServer plan_service_;
+  std::unique_ptr<PlanActionServer> plan_action_;
+  ros::WallTimer feedback_timer_;
   ros::Publisher robot_path_pub_, markers_pub_;
   ros::Publisher plan_markers_pub_;  ///< latched: scene, goal, regions and tree of the last plan
   std::map<std::string, ros::Publisher> body_path_pubs_;
