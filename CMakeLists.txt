@@ -87,7 +87,8 @@ add_dependencies(op_ros ${PROJECT_NAME}_generate_messages_cpp)
 add_executable(formulate_ontology planner_node/ros/src/formulate_ontology_node.cpp)
 target_link_libraries(formulate_ontology op_ros)
 
-add_executable(planner_node planner_node/ros/src/planner_node.cpp planner_node/ros/src/planner_services.cpp)
+add_executable(planner_node planner_node/ros/src/planner_node.cpp planner_node/ros/src/planner_services.cpp
+  planner_node/ros/src/plan_visualization.cpp)
 target_include_directories(planner_node PRIVATE reasoner/include)
 target_link_libraries(planner_node op_ros)
 
@@ -116,7 +117,7 @@ target_link_libraries(plan_once op_core op_reasoning ${catkin_LIBRARIES})
 # make's workspace links the package's entries: install copies the files from where they are, not the links.
 get_filename_component(PACKAGE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/package.xml" REALPATH)
 get_filename_component(PACKAGE_FILES "${PACKAGE_FILES}" DIRECTORY)
-catkin_install_python(PROGRAMS scripts/plan scripts/plot_plan scripts/query scripts/reasoner_soak
+catkin_install_python(PROGRAMS scripts/plan scripts/plot_plan scripts/query scripts/reasoner_soak scripts/screenshot
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS reasoner_node planner_node plan_once formulate_ontology
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -126,7 +127,7 @@ install(TARGETS op_reasoning op_scene op_core op_ros
 install(DIRECTORY ${PACKAGE_FILES}/planner_node/core/include/ ${PACKAGE_FILES}/planner_node/ros/include/
   ${PACKAGE_FILES}/reasoner/include/
   DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION}
-  PATTERN "*_services.h" EXCLUDE)
+  PATTERN "*_services.h" EXCLUDE PATTERN "plan_visualization.h" EXCLUDE)
 install(DIRECTORY ${PACKAGE_FILES}/reasoner/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/reasoner
   FILES_MATCHING PATTERN "*.pl" PATTERN "test_*.pl" EXCLUDE PATTERN "src" EXCLUDE PATTERN "include" EXCLUDE)
 install(DIRECTORY ${PACKAGE_FILES}/launch ${PACKAGE_FILES}/owl ${PACKAGE_FILES}/scenes ${PACKAGE_FILES}/config
@@ -162,6 +163,10 @@ if(CATKIN_ENABLE_TESTING)
   catkin_run_tests_target(install space install-space.xml
     COMMAND "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/test_install_space.py ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/install-space.xml")
 
+  catkin_run_tests_target(rviz screenshot rviz-screenshot.xml
+    COMMAND "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/test_screenshot.py ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rviz-screenshot.xml"
+    DEPENDENCIES reasoner_node planner_node)
+
   catkin_run_tests_target(benchmark smoke benchmark-smoke.xml
     COMMAND "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/test_benchmark_smoke.py ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/benchmark-smoke.xml"
     DEPENDENCIES plan_once)
@@ -176,5 +181,6 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/namespaces.test DEPENDENCIES reasoner_node planner_node ${PROJECT_NAME}_generate_messages_py)
   add_rostest(test/json_prolog.test DEPENDENCIES reasoner_node ${PROJECT_NAME}_generate_messages_py)
   add_rostest(test/plan_action.test DEPENDENCIES reasoner_node planner_node ${PROJECT_NAME}_generate_messages_py)
+  add_rostest(test/rviz_output.test DEPENDENCIES reasoner_node planner_node ${PROJECT_NAME}_generate_messages_py)
   add_rostest(test/tutorial.test DEPENDENCIES reasoner_node planner_node ${PROJECT_NAME}_generate_messages_py)
 endif()

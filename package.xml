@@ -54,6 +54,7 @@
   <exec_depend>rviz</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>xvfb</exec_depend>
+  <exec_depend>python3-pil</exec_depend>
 
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>

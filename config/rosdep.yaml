@@ -17,3 +17,4 @@ swi-prolog: {debian: [swi-prolog-nox]}
 python3-matplotlib: {debian: [python3-matplotlib]}
 python3-rdflib: {debian: [python3-rdflib]}
 xvfb: {debian: [xvfb]}
+python3-pil: {debian: [python3-pil]}

@@ -16,7 +16,7 @@ import rosunit
 
 ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 PACKAGE = "ontological_planner"
-USER_PROGRAMS = ["plan", "plot_plan", "query", "reasoner_soak", "planner_node", "reasoner_node",
+USER_PROGRAMS = ["plan", "plot_plan", "query", "reasoner_soak", "screenshot", "planner_node", "reasoner_node",
                  "plan_once", "formulate_ontology"]
 
 CONSUMER_PACKAGE_XML = """<?xml version="1.0"?>

@@ -339,3 +339,47 @@ TEST(MotionPlanner, ProgressOfAPlanThatCannotReachTheGoalShowsThePush)
   EXPECT_EQ(progress.manipulation_step.rfind("push 'car' from car_", 0), 0u) << progress.manipulation_step;
   EXPECT_GT(progress.tree_states, 0u);
 }
+
+TEST(MotionPlanner, TheSolutionSaysWhatKnowledgeSawAtEachSample)
+{
+  MotionPlanner planner(paperRoom(), reasoner());
+  PlanRequest request;
+  request.planner = "KPIECE1";
+  request.seed = 3;
+  const auto result = planner.plan(request);
+  ASSERT_TRUE(result.success) << result.message;
+  ASSERT_EQ(result.region_validity.size(), result.trajectory.size());
+  ASSERT_EQ(result.manipulation_steps.size(), result.trajectory.size());
+  for (const auto& row : result.region_validity)
+    ASSERT_EQ(row.size(), result.start_regions.size());
+  for (size_t r = 0; r < result.start_regions.size(); ++r)
+    EXPECT_EQ(result.region_validity.front()[r], result.start_regions[r].valid);
+  EXPECT_EQ(result.manipulation_steps.front().rfind("push 'car' from car_", 0), 0u) << result.manipulation_steps.front();
+  EXPECT_EQ(result.manipulation_steps.back(), "reach the goal");
+
+  request.use_knowledge = false;  // no kappa: the start's validity throughout, and no push to lead to
+  const auto baseline = planner.plan(request);
+  ASSERT_TRUE(baseline.success) << baseline.message;
+  for (const auto& row : baseline.region_validity)
+    for (size_t r = 0; r < row.size(); ++r)
+      EXPECT_EQ(row[r], baseline.start_regions[r].valid);
+  for (const auto& step : baseline.manipulation_steps)
+    EXPECT_EQ(step, "reach the goal");
+}
+
+TEST(MotionPlanner, DescribeGivesTheStartWithoutPlanning)
+{
+  MotionPlanner planner(paperRoom(), reasoner());
+  const auto described = planner.describe(PlanRequest());
+  EXPECT_FALSE(described.attempted);
+  EXPECT_EQ(described.message, "described");
+  EXPECT_EQ(described.tree_states, 0u);
+  ASSERT_EQ(described.start_regions.size(), 2u);
+  EXPECT_EQ(described.start_regions[0].body, bodyIndex(paperRoom(), "car"));
+  EXPECT_GT(described.goal_radius, 0.0);
+  ASSERT_EQ(described.manipulation_steps.size(), 1u);
+  EXPECT_EQ(described.manipulation_steps[0].rfind("push 'car' from car_", 0), 0u) << described.manipulation_steps[0];
+  PlanRequest bad;
+  bad.seed = 0;
+  EXPECT_NE(planner.describe(bad).message.find("seed"), std::string::npos);
+}

@@ -4,10 +4,14 @@ with its own reasoner; the command-line clients follow ROS_NAMESPACE."""
 import os
 import subprocess
 import threading
+import time
 import unittest
 
 import rospy
 import rostest
+
+from tf2_msgs.msg import TFMessage
+from visualization_msgs.msg import MarkerArray
 
 from ontological_planner.prolog import Prolog
 from ontological_planner.srv import DetermineGoalRegion, Plan
@@ -45,6 +49,22 @@ class Namespaces(unittest.TestCase):
             self.assertEqual(Prolog("/%s/reasoner" % ns).once("scene_loaded(S)"), {"S": scene})
             occupants = rospy.ServiceProxy("/%s/reasoner/determine_goal_region" % ns, DetermineGoalRegion)(object="")
             self.assertTrue(occupants.ok, occupants.message)
+
+    def test_frames_carry_the_namespace(self):
+        frames = {}  # each planner latches its own /tf_static message: listen until both are in
+        subscriber = rospy.Subscriber("/tf_static", TFMessage, lambda m: frames.update(
+            {t.child_frame_id: t.header.frame_id for t in m.transforms}))
+        end = time.monotonic() + 30
+        while time.monotonic() < end and not all(any(c.startswith(ns + "/") for c in frames) for ns in SCENES):
+            time.sleep(0.1)
+        subscriber.unregister()
+        for ns in SCENES:
+            markers = rospy.wait_for_message("/%s/planner/scene_markers" % ns, MarkerArray, timeout=30)
+            self.assertEqual({m.header.frame_id for m in markers.markers}, {ns + "/map"})
+            anchored = [child for child, parent in frames.items() if child.startswith(ns + "/")]
+            self.assertTrue(anchored, "no anchored body of %s on /tf_static: %s" % (ns, sorted(frames)))
+            self.assertEqual({frames[child] for child in anchored}, {ns + "/map"})
+        self.assertEqual([child for child in frames if "/" not in child], [], "a frame outside the namespaces")
 
     def test_clients_follow_ros_namespace(self):
         for ns, (scene, _) in SCENES.items():

@@ -57,6 +57,15 @@ ompl::base::PlannerPtr withGoalBias(const ompl::control::SpaceInformationPtr& si
 }
 }  // namespace
 
+bool bodyMoved(const PlanResult& result, size_t body)
+{
+  if (result.trajectory.empty())
+    return false;
+  const auto& first = result.trajectory.front()[body];
+  const auto& last = result.trajectory.back()[body];
+  return std::hypot(last.x - first.x, last.y - first.y) > 1e-3 || std::abs(last.yaw - first.yaw) > 1e-3;
+}
+
 const std::vector<std::string>& plannerNames()
 {
   static const std::vector<std::string> names{"KPIECE1", "RRT", "PDST", "SST", "EST"};
@@ -164,6 +173,37 @@ PlanResult MotionPlanner::plan(const PlanRequest& request)
   return result;
 }
 
+PlanResult MotionPlanner::describe(const PlanRequest& request)
+{
+  PlanResult result;
+  if (const auto problem = requestProblem(request))
+  {
+    result.message = *problem;
+    return result;
+  }
+  try
+  {
+    PlanningSetup setup(scene_, reasoner_, optionsOf(request));
+    describeStart(setup, result);
+    const PushGuidance guidance(scene_, setup.knowledge());
+    const auto start = setup.initialState();
+    const auto kappa = setup.propagator().knowledgeOf(start.get());
+    std::vector<Pose2D> poses;
+    setup.physics().poses(stateValues(start.get()), poses);
+    result.manipulation_steps = {guidance.manipulationStep(poses, kappa.get())};
+    std::vector<bool> validity;
+    for (const auto& region : result.start_regions)
+      validity.push_back(region.valid);
+    result.region_validity = {validity};
+    result.message = "described";
+  }
+  catch (const std::exception& e)
+  {
+    result.message = e.what();
+  }
+  return result;
+}
+
 void MotionPlanner::describeStart(const PlanningSetup& setup, PlanResult& result)
 {
   const AbstractKnowledge& knowledge = setup.knowledge();
@@ -174,7 +214,8 @@ void MotionPlanner::describeStart(const PlanningSetup& setup, PlanResult& result
   for (const auto& region : knowledge.regions)
   {
     const BodyModel& owner = scene_.bodies[region.body];
-    StartRegion start{owner.name, region.element, toWorld({owner.x, owner.y, owner.yaw}, region.local), false};
+    StartRegion start{owner.name, region.element, region.body, region.local,
+                      toWorld({owner.x, owner.y, owner.yaw}, region.local), false};
     for (const auto& v : validity)
       start.valid |= v.object == start.object && v.element == start.element && v.valid;
     result.start_regions.push_back(start);
@@ -262,6 +303,17 @@ std::string MotionPlanner::resimulate(const PlanRequest& request, const Abstract
   fresh.physics().poses(stateValues(state.get()), poses);
   result.times = {0.0};
   result.trajectory = {poses};
+  result.region_validity.clear();
+  result.manipulation_steps.clear();
+  const auto describeSample = [&] {  // as knowledge sees the sample (the baseline: the start's validity)
+    const auto kappa = fresh.propagator().knowledgeOf(state.get());
+    std::vector<bool> valid;
+    for (size_t r = 0; r < result.start_regions.size(); ++r)
+      valid.push_back(kappa ? regionValid(*kappa, r) : result.start_regions[r].valid);
+    result.region_validity.push_back(valid);
+    result.manipulation_steps.push_back(goal.guidance().manipulationStep(poses, kappa.get()));
+  };
+  describeSample();
   double t = 0.0;
   for (size_t i = 0; i < path.getControlCount(); ++i)
   {
@@ -276,6 +328,7 @@ std::string MotionPlanner::resimulate(const PlanRequest& request, const Abstract
       fresh.physics().poses(stateValues(state.get()), poses);
       result.times.push_back(t);
       result.trajectory.push_back(poses);
+      describeSample();
     }
   }
   if (!goal.isSatisfied(state.get()))

@@ -26,6 +26,14 @@ geometry_msgs::Quaternion yawQuaternion(double yaw)
   return q;
 }
 
+geometry_msgs::Point point(const core::Pose2D& pose)
+{
+  geometry_msgs::Point p;
+  p.x = pose.x;
+  p.y = pose.y;
+  return p;
+}
+
 nav_msgs::Path pathOf(const core::PlanResult& result, size_t body, const std::string& frame)
 {
   nav_msgs::Path path;
@@ -42,24 +50,6 @@ nav_msgs::Path pathOf(const core::PlanResult& result, size_t body, const std::st
     path.poses.push_back(pose);
   }
   return path;
-}
-
-geometry_msgs::Point point(const core::Pose2D& pose)
-{
-  geometry_msgs::Point p;
-  p.x = pose.x;
-  p.y = pose.y;
-  return p;
-}
-
-std_msgs::ColorRGBA color(float r, float g, float b, float a)
-{
-  std_msgs::ColorRGBA c;
-  c.r = r;
-  c.g = g;
-  c.b = b;
-  c.a = a;
-  return c;
 }
 
 PlanBody planBody(const core::BodyModel& b)
@@ -169,20 +159,19 @@ To sameFields(const From& from)
   return to;
 }
 
-bool moved(const core::PlanResult& result, size_t body)
-{
-  const auto& first = result.trajectory.front()[body];
-  const auto& last = result.trajectory.back()[body];
-  return std::hypot(last.x - first.x, last.y - first.y) > 1e-3 || std::abs(last.yaw - first.yaw) > 1e-3;
-}
 }  // namespace
 
 PlannerServices::PlannerServices(ros::NodeHandle& nh) : nh_(nh)
 {
   nh.param<std::string>("scenes_dir", scenes_dir_, ros::package::getPath("ontological_planner") + "/scenes");
   nh.param<std::string>("default_scene", default_scene_, "paper_room");
-  nh.param<std::string>("frame_id", frame_id_, "map");
-  nh.param("replay", replay_enabled_, true);
+  std::string frame_id, frame_prefix = ros::this_node::getNamespace() == "/" ? "" : ros::this_node::getNamespace();
+  if (!frame_prefix.empty())  // "/robot1" -> "robot1/"
+    frame_prefix = frame_prefix.substr(1) + "/";
+  bool replay = true;
+  nh.param<std::string>("frame_id", frame_id, "map");
+  nh.param<std::string>("frame_prefix", frame_prefix, frame_prefix);
+  nh.param("replay", replay, replay);
   std::string reasoner;
   double wait = 20.0;
   nh.param<std::string>("reasoner", reasoner, "reasoner");  // relative: the reasoner of this namespace
@@ -194,8 +183,8 @@ PlannerServices::PlannerServices(ros::NodeHandle& nh) : nh_(nh)
 
   reasoner_ = std::make_unique<RosReasonerClient>(nh, reasoner, wait);
   robot_path_pub_ = nh.advertise<nav_msgs::Path>("robot_path", 1, true);
-  markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("markers", 1, true);
-  plan_markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("plan_markers", 1, true);
+  visualization_ = std::make_unique<PlanVisualization>(nh, frame_prefix, frame_id, replay);
+  showScene(default_scene_);
   nh.param("max_queued_goals", max_queued_goals_, max_queued_goals_);
   if (max_queued_goals_ < 0)
     throw core::ReasonerError("parameter ~max_queued_goals: a non-negative number of goals expected");
@@ -237,6 +226,24 @@ core::PlannerParameters PlannerServices::parametersFor(const Plan::Request& req)
   for (const auto& setting : req.ompl_parameters)
     p.ompl_parameters.push_back(nameAndValue(setting, "ompl_parameters"));
   return p;
+}
+
+void PlannerServices::showScene(const std::string& name_or_file)
+{
+  try
+  {
+    const core::Scene& s = scene(name_or_file);
+    core::MotionPlanner planner(s, *reasoner_);
+    const core::PlanResult described = planner.describe(core::PlanRequest());
+    if (described.start_regions.empty() && described.message != "described")
+      ROS_WARN("planner: scene %s drawn without its regions: %s", s.name.c_str(), described.message.c_str());
+    visualization_->showScene(s, described);
+    shown_scene_ = &s;
+  }
+  catch (const std::exception& e)
+  {
+    ROS_WARN("planner: cannot draw scene '%s': %s", name_or_file.c_str(), e.what());
+  }
 }
 
 const core::Scene& PlannerServices::scene(const std::string& name_or_file)
@@ -324,6 +331,8 @@ Plan::Response PlannerServices::runPlan(const Plan::Request& req,
     request.cancellation = cancellation;
     request.progress = progress;
     core::MotionPlanner planner(s, *reasoner_);
+    if (shown_scene_ != &s)  // a scene is drawn as soon as it is loaded, not when its first plan is done
+      showScene(req.scene.empty() ? default_scene_ : req.scene);
     const core::PlanResult result = watchingTheReasoner(*cancellation, [&] { return planner.plan(request); });
     fillResponse(s, result, req.return_tree, res);
     ROS_INFO("planner: %s %s %s seed %u: %s in %.3f s, %u states, %zu reasoner queries", s.name.c_str(),
@@ -485,16 +494,9 @@ core::PlanResult PlannerServices::watchingTheReasoner(core::PlanCancellation& ca
 
 void PlannerServices::publishPlan(const core::Scene& s, const core::PlanResult& result)
 {
-  publishPlanMarkers(s, result);
-  if (result.success && replay_enabled_)
-  {
-    std::lock_guard<std::mutex> replay_lock(replay_mutex_);
-    replay_scene_ = &s;
-    replay_ = result;
-    replay_index_ = 0;
-    replay_timer_ = nh_.createTimer(ros::Duration(result.times.size() > 1 ? result.times[1] - result.times[0] : 0.05),
-                                    &PlannerServices::replayStep, this);
-  }
+  visualization_->showScene(s, result);
+  shown_scene_ = &s;
+  visualization_->showPlan(s, result);
 }
 
 void PlannerServices::stop(const std::string& reason)
@@ -565,116 +567,14 @@ void PlannerServices::fillResponse(const core::Scene& s, const core::PlanResult&
   if (result.trajectory.empty())
     return;
   const size_t robot = result.robot;
-  res.robot_path = pathOf(result, robot, frame_id_);
+  res.robot_path = pathOf(result, robot, visualization_->fixedFrame());
   robot_path_pub_.publish(res.robot_path);
   for (size_t i = 0; i < s.bodies.size(); ++i)
-    if (i != robot && moved(result, i))
+    if (i != robot && core::bodyMoved(result, i))
     {
       res.body_names.push_back(s.bodies[i].name);
-      res.body_paths.push_back(pathOf(result, i, frame_id_));
+      res.body_paths.push_back(pathOf(result, i, visualization_->fixedFrame()));
     }
-}
-
-visualization_msgs::Marker PlannerServices::marker(const std::string& ns, int id, int type) const
-{
-  visualization_msgs::Marker m;
-  m.header.frame_id = frame_id_;
-  m.header.stamp = ros::Time::now();
-  m.ns = ns;
-  m.id = id;
-  m.type = type;
-  m.action = visualization_msgs::Marker::ADD;
-  m.pose.orientation.w = 1.0;
-  return m;
-}
-
-visualization_msgs::MarkerArray PlannerServices::bodyMarkers(const core::Scene& s,
-                                                             const std::vector<core::Pose2D>& poses) const
-{
-  visualization_msgs::MarkerArray markers;
-  for (size_t i = 0; i < s.bodies.size(); ++i)
-  {
-    const auto& b = s.bodies[i];
-    auto m = marker("bodies", static_cast<int>(i),
-                    b.shape.type == core::Shape::Type::Sphere     ? visualization_msgs::Marker::SPHERE
-                    : b.shape.type == core::Shape::Type::Cylinder ? visualization_msgs::Marker::CYLINDER
-                                                                  : visualization_msgs::Marker::CUBE);
-    double hx, hy, hz;
-    b.shape.halfExtents(hx, hy, hz);
-    m.scale.x = 2 * hx;
-    m.scale.y = 2 * hy;
-    m.scale.z = 2 * hz;
-    m.pose.position.x = poses[i].x;
-    m.pose.position.y = poses[i].y;
-    m.pose.orientation = yawQuaternion(poses[i].yaw);
-    m.color = b.anchored ? color(0.5f, 0.5f, 0.5f, 1.0f) : color(0.2f, 0.4f, 0.9f, 1.0f);
-    m.text = b.name;
-    markers.markers.push_back(m);
-  }
-  return markers;
-}
-
-void PlannerServices::publishPlanMarkers(const core::Scene& s, const core::PlanResult& result)
-{
-  std::vector<core::Pose2D> start;
-  for (const auto& b : s.bodies)
-    start.push_back({b.x, b.y, b.yaw});
-  auto markers = bodyMarkers(s, start);
-  auto goal = marker("goal_region", 0, visualization_msgs::Marker::CYLINDER);
-  goal.pose.position.x = s.goal_x;
-  goal.pose.position.y = s.goal_y;
-  goal.scale.x = goal.scale.y = 2 * result.goal_radius;
-  goal.scale.z = 0.02;
-  goal.color = color(1.0f, 0.8f, 0.0f, 0.6f);
-  markers.markers.push_back(goal);
-  int id = 0;
-  for (const auto& region : result.start_regions)
-  {
-    auto m = marker("manipulation_regions", id++, visualization_msgs::Marker::CUBE);
-    m.pose.position.x = region.world.cx;
-    m.pose.position.y = region.world.cy;
-    m.pose.orientation = yawQuaternion(region.world.yaw);
-    m.scale.x = 2 * region.world.hx;
-    m.scale.y = 2 * region.world.hy;
-    m.scale.z = 0.01;
-    m.color = region.valid ? color(0.1f, 0.8f, 0.1f, 0.5f) : color(0.9f, 0.1f, 0.1f, 0.5f);
-    markers.markers.push_back(m);
-  }
-  auto tree = marker("tree", 0, visualization_msgs::Marker::LINE_LIST);
-  tree.scale.x = 0.01;
-  tree.color = color(0.3f, 0.3f, 0.3f, 0.8f);
-  for (const auto& [from, to] : result.tree)
-  {
-    tree.points.push_back(point(from));
-    tree.points.push_back(point(to));
-  }
-  markers.markers.push_back(tree);
-  plan_markers_pub_.publish(markers);
-  markers_pub_.publish(markers);
-}
-
-void PlannerServices::replayStep(const ros::TimerEvent&)
-{
-  std::lock_guard<std::mutex> lock(replay_mutex_);
-  if (!replay_scene_ || replay_index_ >= replay_.trajectory.size())
-  {
-    replay_timer_.stop();
-    return;
-  }
-  const auto& poses = replay_.trajectory[replay_index_++];
-  const ros::Time now = ros::Time::now();
-  for (size_t i = 0; i < replay_scene_->bodies.size(); ++i)
-  {
-    geometry_msgs::TransformStamped t;
-    t.header.frame_id = frame_id_;
-    t.header.stamp = now;
-    t.child_frame_id = replay_scene_->bodies[i].name;
-    t.transform.translation.x = poses[i].x;
-    t.transform.translation.y = poses[i].y;
-    t.transform.rotation = yawQuaternion(poses[i].yaw);
-    tf_.sendTransform(t);
-  }
-  markers_pub_.publish(bodyMarkers(*replay_scene_, poses));
 }
 
 }  // namespace ontological_planner

@@ -58,7 +58,9 @@ struct PlanRequest
 struct StartRegion
 {
   std::string object, element;
-  PlanarBox world;   ///< in the scene frame, at the owner's start pose
+  size_t body{0};     ///< the owner, in Scene::bodies
+  PlanarBox local;    ///< in the owner's frame
+  PlanarBox world;    ///< in the scene frame, at the owner's start pose
   bool valid{false};  ///< valid_region/3 of the start
 };
 
@@ -80,7 +82,14 @@ struct PlanResult
   KnowledgeInstantiator::Statistics knowledge;    ///< reasoner traffic while planning (zeros in the baseline)
   double goal_radius{0.0};                        ///< of the goal region (K)
   std::vector<StartRegion> start_regions;         ///< the manipulation regions at the start (both modes)
+  /// per trajectory sample, the validity of each start region: with knowledge kappa of the sample (rule 4),
+  /// in the baseline, which has no kappa, the start's
+  std::vector<std::vector<bool>> region_validity;
+  std::vector<std::string> manipulation_steps;  ///< per trajectory sample: what the guidance leads to there
 };
+
+/** \brief True when body ends the trajectory elsewhere than it began it (by more than a millimetre or milliradian). */
+bool bodyMoved(const PlanResult& result, size_t body);
 
 /** \brief Names of the planners create() knows. */
 const std::vector<std::string>& plannerNames();
@@ -106,6 +115,12 @@ public:
 
   /** \brief Plans; bad requests and reasoner failures give success=false with a message (no throw). */
   PlanResult plan(const PlanRequest& request);
+  /**
+   * \brief The start of a plan without planning (for whoever draws the scene as soon as it is loaded): the
+   * robot, goal radius and regions with their validity at the start; attempted stays false, message says
+   * what was wrong if the scene or its knowledge was refused.
+   */
+  PlanResult describe(const PlanRequest& request);
 
 private:
   /** What the plan started from: the robot, the goal radius and the regions with their validity. */

@@ -2,14 +2,13 @@
 #define ONTOLOGICAL_PLANNER_PLANNER_SERVICES_H
 
 #include "ontological_planner/motion_planner.h"
+#include "ontological_planner/plan_visualization.h"
 #include "ontological_planner/ros_reasoner_client.h"
 
 #include <actionlib/server/action_server.h>
 #include <ontological_planner/Plan.h>
 #include <ontological_planner/PlanAction.h>
 #include <ros/ros.h>
-#include <tf2_ros/transform_broadcaster.h>
-#include <visualization_msgs/MarkerArray.h>
 
 #include <condition_variable>
 #include <deque>
@@ -23,12 +22,12 @@
 namespace ontological_planner
 {
 /**
- * \brief ROS face of the smart motion planner: the ~plan service and the ~plan action, rviz output (paths; ~plan_markers with
- * bodies, goal region, manipulation regions coloured by validity and the explored tree; ~markers with
- * the bodies as replayed) and a real-time replay of the solution with a TF frame per body.
+ * \brief ROS face of the smart motion planner: the ~plan service and the ~plan action; what rviz shows of the
+ * scenes and plans is PlanVisualization's (~scene_markers, ~plan_markers, TF) and ~robot_path's.
  *
  * Parameters (private): ~scenes_dir, ~default_scene (paper_room), ~reasoner (/reasoner),
- * ~reasoner_wait (20 s), ~reasoner_check_period (0.5 s), ~frame_id (map), ~replay (true), and one per field
+ * ~reasoner_wait (20 s), ~reasoner_check_period (0.5 s), ~frame_id (map), ~frame_prefix (the node's namespace
+ * and a slash, "" in the root namespace: robot1/map), ~replay (true), ~max_queued_goals (8), and one per field
  * of core::PlannerParameters, whose defaults hold when it is not set: ~goal_bias, ~heading_bias,
  * ~heading_spread, ~propagation_step, ~min_control_steps, ~max_control_steps, ~projection_cell,
  * ~ompl_parameters (a dictionary of OMPL planner parameters by name). They are read at each request (so
@@ -82,24 +81,20 @@ private:
   /** Runs plan while a thread checks the reasoner; cancels it when the reasoner is gone. */
   core::PlanResult watchingTheReasoner(core::PlanCancellation& cancellation,
                                        const std::function<core::PlanResult()>& plan);
-  /** Markers of the plan and the replay of its solution, from what the plan holds (no reasoner call). */
+  /** The scene as the plan (or describe) found it at the start, and the plan; drawn scenes are not drawn again. */
   void publishPlan(const core::Scene& scene, const core::PlanResult& result);
+  /** Draws a scene at its start (MotionPlanner::describe) as soon as it is loaded; a failure is a warning. */
+  void showScene(const std::string& name_or_file);
   /** A scene by folder name under ~scenes_dir or by the path of its scene.yaml; each is read once. */
   const core::Scene& scene(const std::string& name_or_file);
   void fillResponse(const core::Scene& scene, const core::PlanResult& result, bool return_tree,
                     Plan::Response& res) const;
-  visualization_msgs::Marker marker(const std::string& ns, int id, int type) const;
-  /** The bodies at poses (Scene::bodies order). */
-  visualization_msgs::MarkerArray bodyMarkers(const core::Scene& scene, const std::vector<core::Pose2D>& poses) const;
-  /** ~plan_markers (and ~markers): bodies at the start, goal region, regions by validity at the start, tree. */
-  void publishPlanMarkers(const core::Scene& scene, const core::PlanResult& result);
-  void replayStep(const ros::TimerEvent&);
 
   ros::NodeHandle nh_;
-  std::string scenes_dir_, default_scene_, frame_id_;
-  bool replay_enabled_{true};
+  std::string scenes_dir_, default_scene_;
   std::unique_ptr<RosReasonerClient> reasoner_;
   std::map<std::string, core::Scene> scenes_;
+  const core::Scene* shown_scene_{nullptr};  ///< the scene rviz shows; only the planning thread touches it
   double reasoner_check_period_{0.5};
   int max_queued_goals_{8};
 
@@ -116,15 +111,8 @@ private:
   ros::ServiceServer plan_service_;
   std::unique_ptr<PlanActionServer> plan_action_;
   ros::WallTimer feedback_timer_;
-  ros::Publisher robot_path_pub_, markers_pub_;
-  ros::Publisher plan_markers_pub_;  ///< latched: scene, goal, regions and tree of the last plan
-  std::map<std::string, ros::Publisher> body_path_pubs_;
-  tf2_ros::TransformBroadcaster tf_;
-  ros::Timer replay_timer_;
-  std::mutex replay_mutex_;
-  const core::Scene* replay_scene_{nullptr};
-  core::PlanResult replay_;
-  size_t replay_index_{0};
+  ros::Publisher robot_path_pub_;
+  std::unique_ptr<PlanVisualization> visualization_;
 };
 
 }  // namespace ontological_planner
