@@ -362,6 +362,10 @@ allowed_predicate(valid_region, [3]).
 allowed_predicate(fixed_because, [2]).
 allowed_predicate(manipulation_region, [4]).
 allowed_predicate(task_knowledge, [4]).
+% task-level knowledge (module task)
+allowed_predicate(effective_class, [3]).
+allowed_predicate(goal_infeasible, [2]).
+allowed_predicate(infeasibility_message, [3]).
 % the scene's individuals (module ontology) and the world facts (module world_state)
 allowed_predicate(individual, [2]).
 allowed_predicate(individual_of, [2]).

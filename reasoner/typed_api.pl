@@ -1,7 +1,9 @@
 :- module(typed_api,
-          [ region_row/7                % ?Obj, ?Element, -Cx, -Cy, -Yaw, -Hx, -Hy
+          [ region_row/7,               % ?Obj, ?Element, -Cx, -Cy, -Yaw, -Hx, -Hy
+            infeasibility_row/3         % ?Obj, -ReasonText, -Explanation
           ]).
 :- use_module(manipulation).
+:- use_module(task).
 
 /** <module> Flat answers for the reasoner's typed services
 
@@ -15,3 +17,13 @@ C++ side reads them argument by argument.
 
 region_row(Obj, Element, Cx, Cy, Yaw, Hx, Hy) :-
     manipulation_region(Obj, Element, box(Cx, Cy, Yaw, Hx, Hy), _).
+
+%!  infeasibility_row(?Obj, -ReasonText, -Explanation) is nondet.
+%
+%   An answer of goal_infeasible/2 with its reason written as text and
+%   explained in words.
+
+infeasibility_row(Obj, ReasonText, Explanation) :-
+    goal_infeasible(Obj, Reason),
+    format(string(ReasonText), "~q", [Reason]),
+    infeasibility_message(Obj, Reason, Explanation).

@@ -66,6 +66,7 @@ TEST(KnowledgeInstantiator, CachedAndVerifiedKappaAgreeAlongARecordedRun)
     const auto b = verified.instantiate(poses);
     ASSERT_EQ(a->region_valid, b->region_valid);
     ASSERT_EQ(a->goal_occupants, b->goal_occupants);
+    ASSERT_EQ(a->effective_class, b->effective_class);
   }
   EXPECT_EQ(verified.statistics().mismatches, 0u);
   EXPECT_EQ(verified.statistics().reasoner_queries, run.size());
@@ -90,6 +91,24 @@ TEST(KnowledgeInstantiator, SituationChangesWhenTheCarLeavesTheGoal)
   const auto jammed = k.instantiate(poses);
   EXPECT_EQ(jammed->region_valid, (std::vector<bool>{false, true}));
   EXPECT_EQ(k.statistics().reasoner_queries, 3u);
+}
+
+TEST(KnowledgeInstantiator, KappaCarriesTheReasonersRule5)
+{
+  PlanningOptions options;
+  PlanningSetup setup(paperRoom(), reasoner(), options);
+  KnowledgeInstantiator k(reasoner(), paperRoom(), setup.knowledge(), KnowledgeInstantiator::Mode::Cached);
+  std::vector<Pose2D> poses;
+  setup.physics().poses(setup.initialState()->as<ompl::base::RealVectorStateSpace::StateType>()->values, poses);
+  const size_t car = bodyIndex(paperRoom(), "car"), robot = setup.knowledge().robot;
+  EXPECT_EQ(k.instantiate(poses)->effective_class[car], BodyClass::Constrained);
+  // both of the car's regions taken by walls moved there: the reasoner says it is fixed now (rule 5)
+  poses[bodyIndex(paperRoom(), "wall_east")] = {1.95, 0.6, 0.0};
+  poses[bodyIndex(paperRoom(), "wall_west")] = {0.45, 0.6, 0.0};
+  const auto blocked = k.instantiate(poses);
+  EXPECT_EQ(blocked->effective_class[car], BodyClass::Fixed);
+  EXPECT_EQ(blocked->effective_class[robot], BodyClass::Robot);
+  EXPECT_EQ(effectiveClass(setup.knowledge(), *blocked, car), BodyClass::Fixed);
 }
 
 TEST(Baseline, NoKnowledgeIsComputed)

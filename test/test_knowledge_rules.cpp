@@ -67,13 +67,18 @@ TEST(Rule4, OccupiedRegionIsInvalid)
   EXPECT_FALSE(regionValid(kap, 7));  // no such region
 }
 
-TEST(Rule5, ConstrainedBodyWithoutValidRegionIsFixed)
+TEST(Rule5, TheRulesUseTheClassTheReasonerInferredIntoKappa)
 {
+  // rule 5 itself is the reasoner's (effective_class/3, reasoner/task.plt); kappa carries its answer
   const auto k = knowledge();
-  EXPECT_EQ(effectiveClass(k, kappa(false, true), kCar), BodyClass::Constrained);
-  EXPECT_EQ(effectiveClass(k, kappa(false, false), kCar), BodyClass::Fixed);
-  EXPECT_FALSE(collisionable(k, kappa(false, false), kCar, kCarPose, 0.7, 0.0));
-  EXPECT_EQ(effectiveClass(k, kappa(false, false), kBox), BodyClass::Free);
+  auto blocked = kappa(true, false);
+  EXPECT_EQ(effectiveClass(k, blocked, kCar), BodyClass::Constrained);  // no class in kappa: K's
+  EXPECT_TRUE(collisionable(k, blocked, kCar, kCarPose, 0.7, 0.0));
+  blocked.effective_class = k.classes;
+  blocked.effective_class[kCar] = BodyClass::Fixed;
+  EXPECT_EQ(effectiveClass(k, blocked, kCar), BodyClass::Fixed);
+  EXPECT_FALSE(collisionable(k, blocked, kCar, kCarPose, 0.7, 0.0));  // even from its valid front region
+  EXPECT_EQ(effectiveClass(k, blocked, kBox), BodyClass::Free);
 }
 
 TEST(Rule6, ForbiddenContactFlagInvalidatesTheState)

@@ -383,3 +383,45 @@ TEST(MotionPlanner, DescribeGivesTheStartWithoutPlanning)
   bad.seed = 0;
   EXPECT_NE(planner.describe(bad).message.find("seed"), std::string::npos);
 }
+
+TEST(MotionPlanner, AnInfeasibleGoalIsAnsweredBeforeATreeGrows)
+{
+  for (const auto& [name, reason] :
+       {std::pair<std::string, std::string>{"too_heavy", "goal occupied by 'heavy_1': fixed (too heavy: 49.1 N of "
+                                                          "friction > maxPushForce 30.0 N)"},
+        {"boxed_in", "'car' cannot leave the goal: car_front blocked by 'pillar_1', car_rear blocked by 'pillar_2' "
+                     "(fixed)"}})
+  {
+    const Scene scene = loadScene(kSource + "/scenes/" + name + "/scene.yaml");
+    MotionPlanner planner(scene, reasoner());
+    PlanRequest request;
+    request.time_limit = 10.0;
+    const auto result = planner.plan(request);
+    EXPECT_TRUE(result.attempted) << name;
+    EXPECT_TRUE(result.infeasible) << name;
+    EXPECT_FALSE(result.success) << name;
+    EXPECT_EQ(result.message, "infeasible: " + reason);
+    EXPECT_EQ(result.tree_states, 0u) << name;
+    EXPECT_LT(result.planning_time, 0.1) << name;
+
+    request.use_knowledge = false;  // the baseline is the comparison: it plans, and cannot succeed
+    request.time_limit = 0.2;
+    const auto baseline = planner.plan(request);
+    EXPECT_FALSE(baseline.infeasible) << name;
+    EXPECT_FALSE(baseline.success) << name;
+    EXPECT_GT(baseline.tree_states, 0u) << name;
+  }
+}
+
+TEST(MotionPlanner, NoFeasibleSceneIsDeclaredInfeasible)
+{
+  for (const char* name : {"paper_room", "paper_room_side", "weak_push", "blocked_front", "corridor", "clutter_4",
+                           "clutter_8", "clutter_line_16"})
+  {
+    const Scene scene = loadScene(kSource + "/scenes/" + name + "/scene.yaml");
+    MotionPlanner planner(scene, reasoner());
+    PlanRequest request;
+    request.time_limit = 0.05;
+    EXPECT_FALSE(planner.plan(request).infeasible) << name;
+  }
+}

@@ -6,7 +6,7 @@
 - a reasoner killed during a plan is reported by the planner within 2 s, in both modes, as such;
 - SIGINT or SIGTERM stops the planner within 1 s in the middle of a plan, whose request is answered;
 - a request to a planner whose reasoner is already gone is refused at once, naming the reasoner.
-The planner plans in test/scenes/faults/boxed_in, where the robot is walled in: every plan runs to
+The planner plans in test/scenes/faults/walled_in, where the robot is walled in: every plan runs to
 its time limit unless something stops it.
 """
 import os
@@ -31,14 +31,14 @@ def start_reasoner(name, time_limit):
          "_module_dir:=%s/reasoner" % PACKAGE, "_scene:=%s/scenes/paper_room/scene.yaml" % PACKAGE,
          "_query_time_limit:=%s" % time_limit],
         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    rospy.wait_for_service("/%s/query" % name, timeout=60)
+    rospy.wait_for_service("/%s/load_scene" % name, timeout=60)  # the last service the node advertises
     return process
 
 
 def start_planner(name, reasoner):
     process = subprocess.Popen(
         ["rosrun", "ontological_planner", "planner_node", "__name:=" + name, "_reasoner:=/" + reasoner,
-         "_scenes_dir:=%s/test/scenes/faults" % PACKAGE, "_default_scene:=boxed_in", "_replay:=false",
+         "_scenes_dir:=%s/test/scenes/faults" % PACKAGE, "_default_scene:=walled_in", "_replay:=false",
          "_reasoner_check_period:=0.5"],
         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     rospy.wait_for_service("/%s/plan" % name, timeout=60)

@@ -15,7 +15,7 @@ from actionlib_msgs.msg import GoalStatus
 from ontological_planner.msg import PlanAction, PlanFeedback, PlanGoal, PlanResult
 from ontological_planner.srv import Plan, PlanRequest, PlanResponse
 
-BOXED_IN = rospkg.RosPack().get_path("ontological_planner") + "/test/scenes/faults/boxed_in/scene.yaml"
+WALLED_IN = rospkg.RosPack().get_path("ontological_planner") + "/test/scenes/faults/walled_in/scene.yaml"
 
 
 def goal(scene="", planner="KPIECE1", seed=3, time_limit=10.0, knowledge=True):
@@ -79,7 +79,7 @@ class PlanActionTest(unittest.TestCase):
         self.assertEqual(result.body_names, answered.body_names)
 
     def test_feedback_comes_at_least_twice_a_second(self):
-        watched = Watched(goal(scene=BOXED_IN, time_limit=2.0))
+        watched = Watched(goal(scene=WALLED_IN, time_limit=2.0))
         state, result = watched.wait()
         self.assertEqual(state, GoalStatus.ABORTED, result.message)
         self.assertIn("no exact solution", result.message)
@@ -97,11 +97,11 @@ class PlanActionTest(unittest.TestCase):
         distances = [f.best_goal_distance for f in planning if f.best_goal_distance >= 0]
         self.assertTrue(distances)
         self.assertEqual(distances, sorted(distances, reverse=True))  # the best so far only gets better
-        # the car on the goal of boxed_in: the guidance leads to one of its push regions
+        # the car on the goal of walled_in: the guidance leads to one of its push regions
         self.assertTrue(planning[-1].manipulation_step.startswith("push 'car' from car_"), planning[-1])
 
     def test_a_cancel_stops_the_plan_within_0_2_s(self):
-        watched = Watched(goal(scene=BOXED_IN, time_limit=30.0))
+        watched = Watched(goal(scene=WALLED_IN, time_limit=30.0))
         self.assertTrue(watched.wait_until(lambda: len(watched.planning()) >= 2))
         cancelled_at = time.monotonic()
         watched.client.cancel_goal()
@@ -114,7 +114,7 @@ class PlanActionTest(unittest.TestCase):
         rospy.loginfo("cancel to result: %.3f s", took)
 
     def test_a_second_goal_is_queued_with_feedback_and_the_service_refused(self):
-        first = Watched(goal(scene=BOXED_IN, time_limit=1.5))
+        first = Watched(goal(scene=WALLED_IN, time_limit=1.5))
         self.assertTrue(first.wait_until(lambda: first.planning()))
         second = Watched(goal(seed=4))
         self.assertTrue(second.wait_until(lambda: second.feedback))
@@ -130,7 +130,7 @@ class PlanActionTest(unittest.TestCase):
         self.assertGreater(second.done_at, first.done_at)
 
     def test_a_queued_goal_can_be_cancelled_and_a_full_queue_refuses(self):
-        first = Watched(goal(scene=BOXED_IN, time_limit=30.0))
+        first = Watched(goal(scene=WALLED_IN, time_limit=30.0))
         self.assertTrue(first.wait_until(lambda: first.planning()))
         second, third = Watched(goal(seed=4)), Watched(goal(seed=5))
         self.assertTrue(third.wait_until(lambda: third.feedback))

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
 """rostest: the paper's experiment through the planner node's ~plan service, and its error paths."""
+import time
 import unittest
 
 import rospkg
@@ -81,6 +82,22 @@ class PlannerNode(unittest.TestCase):
         missing = self.request("KPIECE1", 1, scene="/nowhere/scene.yaml")
         self.assertFalse(missing.success)
         self.assertIn("/nowhere/scene.yaml", missing.message)
+
+    def test_an_infeasible_goal_is_answered_at_once_with_its_reason(self):
+        scenes = rospkg.RosPack().get_path("ontological_planner") + "/scenes/"
+        for scene, reason in (("too_heavy", "goal occupied by 'heavy_1': fixed (too heavy: 49.1 N of friction > "
+                                            "maxPushForce 30.0 N)"),
+                              ("boxed_in", "'car' cannot leave the goal: car_front blocked by 'pillar_1'")):
+            start = time.monotonic()
+            response = self.request("KPIECE1", 1, scene=scenes + scene + "/scene.yaml")
+            wall = time.monotonic() - start
+            self.assertFalse(response.success)
+            self.assertTrue(response.infeasible, response.message)
+            self.assertIn(reason, response.message)
+            self.assertEqual(response.tree_states, 0)
+            self.assertLess(wall, 1.0, "%s answered in %.2f s" % (scene, wall))
+        # the planner's own scene is not infeasible: it plans as before
+        self.assertFalse(self.request("KPIECE1", 1).infeasible)
 
     def test_parameters_are_read_at_each_request_and_a_request_overrides_them(self):
         before = self.request("RRT", 4, return_tree=True)

@@ -9,7 +9,8 @@ import rospy
 import rostest
 
 from ontological_planner.prolog import Prolog, PrologError
-from ontological_planner.srv import DetermineGoalRegion, PrologNextSolution, PrologNextSolutionResponse
+from ontological_planner.srv import (DetermineGoalRegion, EffectiveClass, GoalInfeasible, LoadScene,
+                                     PrologNextSolution, PrologNextSolutionResponse)
 
 
 class RospyClient(unittest.TestCase):
@@ -59,6 +60,26 @@ class RospyClient(unittest.TestCase):
         response = goal(object="")
         self.assertTrue(response.ok)
         self.assertEqual(response.objects, ["car"])
+
+    def test_task_level_knowledge_services(self):
+        classes = rospy.ServiceProxy("/reasoner/effective_class", EffectiveClass)(object="car", effective_class="")
+        self.assertTrue(classes.ok, classes.message)
+        self.assertEqual([(s.effective_class, s.reason) for s in classes.solutions], [("constrained", "none")])
+        infeasible = rospy.ServiceProxy("/reasoner/goal_infeasible", GoalInfeasible)
+        self.assertEqual(infeasible().solutions, [])
+        scenes = rospkg.RosPack().get_path("ontological_planner") + "/scenes/"
+        load = rospy.ServiceProxy("/reasoner/load_scene", LoadScene)
+        try:
+            self.assertTrue(load(scene_file=scenes + "boxed_in/scene.yaml", owl_file="").ok)
+            answers = infeasible().solutions
+            self.assertEqual([a.object for a in answers], ["car"])
+            self.assertTrue(answers[0].reason.startswith("stuck(["), answers[0].reason)
+            self.assertIn("car_front blocked by 'pillar_1'", answers[0].explanation)
+            fixed = rospy.ServiceProxy("/reasoner/effective_class", EffectiveClass)(object="car", effective_class="")
+            self.assertEqual([(s.effective_class, s.reason) for s in fixed.solutions], [("fixed", "no_valid_region")])
+            self.assertEqual(Prolog().once("object_classification(car, T, M)"), {"T": "manipulatable", "M": "constrained"})
+        finally:
+            self.assertTrue(load(scene_file=scenes + "paper_room/scene.yaml", owl_file="").ok)
 
     def test_cli(self):
         out = subprocess.run(["rosrun", "ontological_planner", "query", "object_classification(car, T, M)"],

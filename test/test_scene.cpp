@@ -55,6 +55,11 @@ TEST(Scene, MissingMass)
 TEST(Scene, PoseOutsideBounds) { expectContains(errorOf("outside_bounds.yaml"), "body 'car': pose outside the world bounds"); }
 TEST(Scene, NanPoseRefused) { expectContains(errorOf("nan_pose.yaml"), "body 'car'.pose: must be [x, y, yaw] of finite numbers"); }
 TEST(Scene, GoalOutsideBounds) { expectContains(errorOf("goal_outside_bounds.yaml"), "goal: outside the world bounds"); }
+TEST(Scene, GoalInsideAnAnchoredBody)
+{
+  for (const char* part : {"goal_in_anchored_body.yaml", "goal: inside the anchored body 'wall_east'"})
+    expectContains(errorOf("goal_in_anchored_body.yaml"), part);
+}
 TEST(Scene, UnreadableGeometryNamed)
 {
   for (const char* part : {"car_cone.urdf", "<collision> geometry could not be read"})

@@ -69,7 +69,7 @@ void putBody(term_t t, const BodyFacts& body)
 PrologReasoner::PrologReasoner(const std::string& module_dir, const std::vector<std::string>& tbox_files)
   : engine_(PrologEngine::instance())
 {
-  for (const char* module : {"manipulation.pl", "typed_api.pl", "query_server.pl"})
+  for (const char* module : {"manipulation.pl", "task.pl", "typed_api.pl", "query_server.pl"})
   {
     const std::string file = module_dir + "/" + module;
     requireFile(file);
@@ -182,6 +182,26 @@ TaskKnowledge PrologReasoner::taskKnowledge()
     throw ReasonerError("task_knowledge/4 has no answer");
   const auto& row = rows.front();
   return {text(row[0]), number(row[1]), number(row[2]), number(row[3])};
+}
+
+std::vector<EffectiveClass> PrologReasoner::effectiveClasses(const std::string& object,
+                                                            const std::string& effective_class)
+{
+  std::vector<EffectiveClass> result;
+  for (const auto& row : engine_.solutions("task", "effective_class", {PrologArg::atomOrVar(object),
+                                                                        PrologArg::atomOrVar(effective_class),
+                                                                        PrologArg::var()}))
+    result.push_back({text(row[0]), text(row[1]), text(row[2])});
+  return result;
+}
+
+std::vector<GoalInfeasibility> PrologReasoner::goalInfeasibility()
+{
+  std::vector<GoalInfeasibility> result;
+  for (const auto& row :
+       engine_.solutions("typed_api", "infeasibility_row", {PrologArg::var(), PrologArg::var(), PrologArg::var()}))
+    result.push_back({text(row[0]), text(row[1]), text(row[2])});
+  return result;
 }
 
 std::string PrologReasoner::sceneName()

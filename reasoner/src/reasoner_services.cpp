@@ -70,6 +70,8 @@ ReasonerServices::ReasonerServices(ros::NodeHandle& nh)
   services_.push_back(nh.advertiseService("valid_region", &ReasonerServices::validRegion, this));
   services_.push_back(nh.advertiseService("manipulation_regions", &ReasonerServices::manipulationRegions, this));
   services_.push_back(nh.advertiseService("task_knowledge", &ReasonerServices::taskKnowledge, this));
+  services_.push_back(nh.advertiseService("effective_class", &ReasonerServices::effectiveClass, this));
+  services_.push_back(nh.advertiseService("goal_infeasible", &ReasonerServices::goalInfeasible, this));
   services_.push_back(nh.advertiseService("update_world", &ReasonerServices::updateWorld, this));
   services_.push_back(nh.advertiseService("load_scene", &ReasonerServices::loadScene, this));
   reaper_ = nh.createTimer(ros::Duration(std::max(0.05, queryServerOption("idle_timeout") / 4.0)),
@@ -227,6 +229,34 @@ bool ReasonerServices::validRegion(ValidRegion::Request& req, ValidRegion::Respo
       m.object = a.object;
       m.element = a.element;
       m.valid = a.valid;
+      res.solutions.push_back(m);
+    }
+  });
+}
+
+bool ReasonerServices::effectiveClass(EffectiveClass::Request& req, EffectiveClass::Response& res)
+{
+  return answer(res, "effective_class", [&] {
+    for (const auto& a : reasoner_->effectiveClasses(req.object, req.effective_class))
+    {
+      ObjectEffectiveClass m;
+      m.object = a.object;
+      m.effective_class = a.effective_class;
+      m.reason = a.reason;
+      res.solutions.push_back(m);
+    }
+  });
+}
+
+bool ReasonerServices::goalInfeasible(GoalInfeasible::Request&, GoalInfeasible::Response& res)
+{
+  return answer(res, "goal_infeasible", [&] {
+    for (const auto& a : reasoner_->goalInfeasibility())
+    {
+      GoalInfeasibility m;
+      m.object = a.object;
+      m.reason = a.reason;
+      m.explanation = a.explanation;
       res.solutions.push_back(m);
     }
   });

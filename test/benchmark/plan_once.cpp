@@ -61,10 +61,10 @@ int main(int argc, char** argv)
     }
     std::printf(
         "{\"scene\": %s, \"planner\": %s, \"mode\": %s, \"seed\": %u, \"time\": %.6f, \"solved\": %s, "
-        "\"exact\": %s, \"approximate\": %s, \"solution_difference\": %.6f, \"solution_length\": %.6f, "
+        "\"exact\": %s, \"infeasible\": %s, \"approximate\": %s, \"solution_difference\": %.6f, \"solution_length\": %.6f, "
         "\"graph_states\": %u, \"reasoner_queries\": %zu, \"cache_hits\": %zu, \"message\": %s}\n",
         jsonString(scene.name).c_str(), jsonString(request.planner).c_str(), jsonString(mode).c_str(), request.seed,
-        r.planning_time, r.success ? "true" : "false", r.exact ? "true" : "false",
+        r.planning_time, r.success ? "true" : "false", r.exact ? "true" : "false", r.infeasible ? "true" : "false",
         !r.exact && r.solution_length > 0 ? "true" : "false", r.solution_difference, r.solution_length, r.tree_states,
         r.knowledge.reasoner_queries, r.knowledge.cache_hits, jsonString(r.message).c_str());
   }

@@ -2,6 +2,17 @@
 
 namespace ontological_planner::core
 {
+BodyClass bodyClassNamed(const std::string& name)
+{
+  if (name == "fixed")
+    return BodyClass::Fixed;
+  if (name == "free")
+    return BodyClass::Free;
+  if (name == "constrained")
+    return BodyClass::Constrained;
+  throw ReasonerError("effective_class/3 answered an unknown class '" + name + "'");
+}
+
 namespace
 {
 size_t indexOf(const Scene& scene, const std::string& name, const char* what)

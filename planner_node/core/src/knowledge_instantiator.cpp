@@ -66,7 +66,8 @@ std::shared_ptr<const InstantiatedKnowledge> KnowledgeInstantiator::instantiate(
   if (hit != cache_.end())
   {
     ++statistics_.cache_hits;
-    if (hit->second->region_valid != answer->region_valid || hit->second->goal_occupants != answer->goal_occupants)
+    if (hit->second->region_valid != answer->region_valid || hit->second->goal_occupants != answer->goal_occupants ||
+        hit->second->effective_class != answer->effective_class)
       ++statistics_.mismatches;
     return answer;
   }
@@ -100,6 +101,11 @@ std::shared_ptr<InstantiatedKnowledge> KnowledgeInstantiator::askReasoner(const 
     for (size_t b = 0; b < scene_.bodies.size(); ++b)
       if (scene_.bodies[b].name == name)
         kappa->goal_occupants.push_back(b);
+  kappa->effective_class = knowledge_.classes;  // the robot, and bodies no answer names, keep their class in K
+  for (const auto& answer : reasoner_.effectiveClasses())
+    for (size_t b = 0; b < scene_.bodies.size(); ++b)
+      if (scene_.bodies[b].name == answer.object)
+        kappa->effective_class[b] = bodyClassNamed(answer.effective_class);
   return kappa;
 }
 

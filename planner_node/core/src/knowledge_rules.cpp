@@ -21,13 +21,7 @@ bool regionValid(const InstantiatedKnowledge& kappa, size_t region)
 
 BodyClass effectiveClass(const AbstractKnowledge& k, const InstantiatedKnowledge& kappa, size_t body)
 {
-  const BodyClass c = k.classes[body];
-  if (c != BodyClass::Constrained)
-    return c;
-  for (const size_t r : k.regionsOf(body))
-    if (regionValid(kappa, r))
-      return c;
-  return BodyClass::Fixed;
+  return body < kappa.effective_class.size() ? kappa.effective_class[body] : k.classes[body];
 }
 
 bool collisionable(const AbstractKnowledge& k, const InstantiatedKnowledge& kappa, size_t body,

@@ -145,8 +145,10 @@ PlanResult MotionPlanner::plan(const PlanRequest& request)
     seedOmpl(request.seed);
     PlanningSetup setup(scene_, reasoner_, optionsOf(request));  // lines 1-2: ReadTheWorld, FormulateOntology
     describeStart(setup, result);
-    setUpProblem(setup, request);
     result.attempted = true;
+    if (request.use_knowledge && provenInfeasible(result))  // the baseline plans on: it is the comparison
+      return result;
+    setUpProblem(setup, request);
     const ompl::base::PlannerStatus status = growTree(setup, request, result);  // lines 3-10
     if (request.cancellation && request.cancellation->cancelled())
     {
@@ -171,6 +173,20 @@ PlanResult MotionPlanner::plan(const PlanRequest& request)
     result.message = e.what();
   }
   return result;
+}
+
+bool MotionPlanner::provenInfeasible(PlanResult& result)
+{
+  const auto start = std::chrono::steady_clock::now();
+  const auto proofs = reasoner_.goalInfeasibility();  // the reasoner holds the start's world (FormulateOntology)
+  result.planning_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (proofs.empty())
+    return false;
+  result.infeasible = true;
+  result.message = "infeasible: ";
+  for (size_t i = 0; i < proofs.size(); ++i)
+    result.message += (i ? "; " : "") + proofs[i].explanation;
+  return true;
 }
 
 PlanResult MotionPlanner::describe(const PlanRequest& request)

@@ -295,6 +295,9 @@ Scene loadScene(const std::string& file)
   readPhysics(root, file, scene);
   readGoal(root, file, scene);
   readBodies(root, file, scene);
+  for (const auto& body : scene.bodies)  // the robot could never stand on it (the radius is K's: the reasoner's)
+    if (body.anchored && pointInBox(scene.goal_x, scene.goal_y, toWorld({body.x, body.y, body.yaw}, body.footprint())))
+      fail(file, "goal", "inside the anchored body '" + body.name + "'");
   return scene;
 }
 

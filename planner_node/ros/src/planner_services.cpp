@@ -501,6 +501,8 @@ void PlannerServices::publishPlan(const core::Scene& s, const core::PlanResult& 
 
 void PlannerServices::stop(const std::string& reason)
 {
+  // the signal thread and the main thread may both stop the node: the second waits for the first
+  const std::lock_guard<std::mutex> one_stop_at_a_time(stop_mutex_);
   std::deque<GoalHandle> queued;
   {
     std::unique_lock<std::mutex> lock(state_mutex_);
@@ -534,6 +536,7 @@ void PlannerServices::fillResponse(const core::Scene& s, const core::PlanResult&
   res.success = result.success;
   res.exact = result.exact;
   res.message = result.message;
+  res.infeasible = result.infeasible;
   res.planning_time = result.planning_time;
   res.tree_states = result.tree_states;
   res.reasoner_queries = static_cast<uint32_t>(result.knowledge.reasoner_queries);

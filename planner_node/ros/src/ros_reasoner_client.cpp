@@ -7,6 +7,8 @@
 #include <ontological_planner/ObjectClassification.h>
 #include <ontological_planner/TaskKnowledge.h>
 #include <ontological_planner/ValidRegion.h>
+#include <ontological_planner/EffectiveClass.h>
+#include <ontological_planner/GoalInfeasible.h>
 
 namespace ontological_planner
 {
@@ -14,7 +16,8 @@ RosReasonerClient::RosReasonerClient(ros::NodeHandle& nh, const std::string& rea
   : nh_(nh), node_(ros::names::resolve(reasoner_node))
 {
   for (const char* service : {"load_scene", "update_world", "object_classification", "action_type",
-                              "manipulation_regions", "determine_goal_region", "valid_region", "task_knowledge"})
+                              "manipulation_regions", "determine_goal_region", "valid_region", "task_knowledge",
+                              "effective_class", "goal_infeasible"})
     if (!ros::service::waitForService(node_ + "/" + service, ros::Duration(wait_timeout)))
       throw core::ReasonerError("reasoner " + node_ + " not available: no service " + node_ + "/" + service +
                                 " after " + std::to_string(wait_timeout) + " s");
@@ -114,6 +117,22 @@ std::vector<core::RegionValidity> RosReasonerClient::validRegionsOf(const std::s
   std::vector<core::RegionValidity> result;
   for (const auto& s : call("valid_region", srv).solutions)
     result.push_back({s.object, s.element, s.valid != 0});
+  return result;
+}
+
+std::vector<core::EffectiveClass> RosReasonerClient::effectiveClasses()
+{
+  std::vector<core::EffectiveClass> result;
+  for (const auto& s : call("effective_class", EffectiveClass()).solutions)
+    result.push_back({s.object, s.effective_class, s.reason});
+  return result;
+}
+
+std::vector<core::GoalInfeasibility> RosReasonerClient::goalInfeasibility()
+{
+  std::vector<core::GoalInfeasibility> result;
+  for (const auto& s : call("goal_infeasible", GoalInfeasible()).solutions)
+    result.push_back({s.object, s.reason, s.explanation});
   return result;
 }
 

@@ -36,6 +36,8 @@ public:
     return validRegions(object, "", "");
   }
   TaskKnowledge taskKnowledge() override;
+  std::vector<EffectiveClass> effectiveClasses() override { return effectiveClasses("", ""); }
+  std::vector<GoalInfeasibility> goalInfeasibility() override;
 
   /** \brief object_classification/3 with each argument bound when non-empty. */
   std::vector<ObjectClass> objectClassification(const std::string& object, const std::string& object_type,
@@ -48,6 +50,8 @@ public:
   /** \brief valid_region/3 with each argument bound when non-empty ("true"/"false" for the validity). */
   std::vector<RegionValidity> validRegions(const std::string& object, const std::string& element,
                                              const std::string& valid);
+  /** \brief effective_class/3 with each argument bound when non-empty. */
+  std::vector<EffectiveClass> effectiveClasses(const std::string& object, const std::string& effective_class);
   /** \brief Name of the loaded scene ("" when none). */
   std::string sceneName();
 

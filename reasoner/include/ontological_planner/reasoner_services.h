@@ -14,6 +14,8 @@
 #include <ontological_planner/TaskKnowledge.h>
 #include <ontological_planner/UpdateWorld.h>
 #include <ontological_planner/ValidRegion.h>
+#include <ontological_planner/EffectiveClass.h>
+#include <ontological_planner/GoalInfeasible.h>
 #include <ros/ros.h>
 
 #include <memory>
@@ -47,6 +49,8 @@ private:
   bool actionType(ActionType::Request& req, ActionType::Response& res);
   bool determineGoalRegion(DetermineGoalRegion::Request& req, DetermineGoalRegion::Response& res);
   bool validRegion(ValidRegion::Request& req, ValidRegion::Response& res);
+  bool effectiveClass(EffectiveClass::Request& req, EffectiveClass::Response& res);
+  bool goalInfeasible(GoalInfeasible::Request& req, GoalInfeasible::Response& res);
   bool manipulationRegions(ManipulationRegions::Request& req, ManipulationRegions::Response& res);
   bool taskKnowledge(TaskKnowledge::Request& req, TaskKnowledge::Response& res);
   bool updateWorld(UpdateWorld::Request& req, UpdateWorld::Response& res);

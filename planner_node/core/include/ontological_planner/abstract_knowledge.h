@@ -18,6 +18,12 @@ enum class BodyClass
   Constrained
 };
 
+/**
+ * \brief The class of an effective_class/3 answer ("fixed", "free", "constrained").
+ * \throws ReasonerError for any other name.
+ */
+BodyClass bodyClassNamed(const std::string& name);
+
 /** \brief A manipulation region of a body (object frame), with the index of its owner in Scene::bodies. */
 struct RegionModel
 {

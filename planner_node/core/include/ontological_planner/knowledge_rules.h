@@ -16,6 +16,7 @@ struct InstantiatedKnowledge
 {
   std::vector<bool> region_valid;      ///< per AbstractKnowledge::regions (rule 4); constrained bodies' only
   std::vector<size_t> goal_occupants;  ///< bodies overlapping the goal region
+  std::vector<BodyClass> effective_class;  ///< per body, effective_class/3 (rule 5 applied by the reasoner)
 };
 
 // The rules of the paper's section II-C, one function each. Rule 6 (a propagation with a forbidden
@@ -25,7 +26,10 @@ struct InstantiatedKnowledge
 /** \brief Rule 4: a manipulation region occupied by another body is not valid (answer of valid_region/3). */
 bool regionValid(const InstantiatedKnowledge& kappa, size_t region);
 
-/** \brief Rule 5: a constrained body with no valid manipulation region is treated as fixed. */
+/**
+ * \brief Rule 5: a constrained body with no valid manipulation region is treated as fixed. The reasoner
+ * infers it (effective_class/3) into kappa; a body kappa has no class for keeps its class in K.
+ */
 BodyClass effectiveClass(const AbstractKnowledge& k, const InstantiatedKnowledge& kappa, size_t body);
 
 /**

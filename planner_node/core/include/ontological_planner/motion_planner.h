@@ -70,6 +70,7 @@ struct PlanResult
   bool success{false};  ///< an exact solution that re-simulates to the goal without forbidden contact
   bool exact{false};    ///< the planner reported an exact solution
   bool attempted{false};  ///< the planner ran: false when the request, the scene or its knowledge was refused
+  bool infeasible{false};  ///< with knowledge: the reasoner proved the goal cannot be freed (message says why)
   std::string message;
   double planning_time{0.0};
   double solution_difference{0.0};  ///< goal distance of the best path's end (0 for an exact solution)
@@ -123,6 +124,8 @@ public:
   PlanResult describe(const PlanRequest& request);
 
 private:
+  /** With knowledge: whether the reasoner proves that the goal cannot be freed (goal_infeasible/2); says why. */
+  bool provenInfeasible(PlanResult& result);
   /** What the plan started from: the robot, the goal radius and the regions with their validity. */
   void describeStart(const PlanningSetup& setup, PlanResult& result);
   /** The OMPL problem: start, goal region (KnowledgeGoal), guided controls with knowledge, planner, objective. */

@@ -61,6 +61,20 @@ struct RegionValidity
   bool valid{false};
 };
 
+/** \brief One answer of effective_class/3: the class an object has at the current world (after rule 5). */
+struct EffectiveClass
+{
+  std::string object, effective_class, reason;
+};
+
+/** \brief One answer of goal_infeasible/2: an object on the goal that can never be moved off it, and why. */
+struct GoalInfeasibility
+{
+  std::string object;
+  std::string reason;       ///< the Prolog term, as text
+  std::string explanation;  ///< in words
+};
+
 /** \brief Facts of the task: the robot, the goal region's radius and the robot's limits. */
 struct TaskKnowledge
 {
@@ -100,6 +114,10 @@ public:
   virtual std::vector<RegionValidity> validRegionsOf(const std::string& object) = 0;
   /** \brief The task's robot, goal radius and robot limits. */
   virtual TaskKnowledge taskKnowledge() = 0;
+  /** \brief All answers of effective_class(O, C, R) at the current world. */
+  virtual std::vector<EffectiveClass> effectiveClasses() = 0;
+  /** \brief All answers of goal_infeasible(O, R) at the current world: empty unless the goal provably cannot be freed. */
+  virtual std::vector<GoalInfeasibility> goalInfeasibility() = 0;
 };
 
 }  // namespace ontological_planner::core

@@ -107,6 +107,7 @@ private:
   std::deque<GoalHandle> queued_goals_;
   std::string stop_reason_;  ///< set by stop(): every plan is refused with it
   std::thread worker_;
+  std::mutex stop_mutex_;  ///< stop() runs once at a time (it joins worker_)
 
   ros::ServiceServer plan_service_;
   std::unique_ptr<PlanActionServer> plan_action_;

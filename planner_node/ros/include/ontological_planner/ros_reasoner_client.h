@@ -33,6 +33,8 @@ public:
   std::vector<core::RegionValidity> validRegions() override { return validRegionsOf(""); }
   std::vector<core::RegionValidity> validRegionsOf(const std::string& object) override;
   core::TaskKnowledge taskKnowledge() override;
+  std::vector<core::EffectiveClass> effectiveClasses() override;
+  std::vector<core::GoalInfeasibility> goalInfeasibility() override;
 
   /**
    * \brief Whether the reasoner node still accepts connections (asks the master, then connects to one of

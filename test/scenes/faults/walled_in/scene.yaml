@@ -1,7 +1,7 @@
 # Deliberately unsolvable (test_node_faults.py): the robot is walled in at the west end of a corridor, so every plan runs to its time limit.
 # Made from scenes/corridor with one more wall, the blocker.
-name: boxed_in
-ontology: boxed_in.owl
+name: walled_in
+ontology: walled_in.owl
 bounds: {x: [-3.5, 3.5], y: [-1.2, 1.2]}
 physics: {friction: 0.5, gravity: 9.81, step: 0.01, cfm: 1.0e-5, erp: 0.2}
 goal: [1.9, 0.0]

@@ -1,0 +1,87 @@
+:- use_module(task).
+:- use_module(test_world).
+:- use_module(world_state).
+
+% The fixture's goal region: centre (0, 0), radius 0.5. The trolley rolls along y (pushable from trolley_py
+% and trolley_ny, regions 0.4 deep); the pillar is a FixedObject, the shelf anchored, the safe box too heavy.
+
+:- begin_tests(effective_class, [setup(load_fixture), cleanup(set_fixture_world([]))]).
+
+test(classes_at_the_start, Classes == [crate-free-none, pillar-fixed-predefined, safe_box-fixed-too_heavy,
+                                       shelf-fixed-anchored, trolley-constrained-none]) :-
+    set_fixture_world([]),
+    findall(O-C-R, effective_class(O, C, R), Cs), msort(Cs, Classes).
+test(rule_5_a_constrained_body_without_a_valid_region_is_fixed, [C, R] == [fixed, no_valid_region]) :-
+    set_fixture_world([crate-pose(2.0, 0.75, 0.0), safe_box-pose(2.0, -0.75, 0.0)]),
+    effective_class(trolley, C, R).
+test(one_valid_region_is_enough, [C, R] == [constrained, none]) :-
+    set_fixture_world([crate-pose(2.0, 0.75, 0.0)]),
+    effective_class(trolley, C, R).
+test(object_classification_keeps_the_paper_s_meaning, M == constrained) :-
+    set_fixture_world([crate-pose(2.0, 0.75, 0.0), safe_box-pose(2.0, -0.75, 0.0)]),
+    manipulation:object_classification(trolley, manipulatable, M).
+test(unknown_object, error(existence_error(object, ghost))) :-
+    effective_class(ghost, _, _).
+
+:- end_tests(effective_class).
+
+:- begin_tests(goal_infeasible, [setup(load_fixture), cleanup(set_fixture_world([]))]).
+
+test(a_free_occupier_is_no_proof, fail) :-
+    set_fixture_world([]),
+    goal_infeasible(_, _).
+test(free_goal_is_no_proof, fail) :-
+    set_fixture_world([crate-pose(1.0, -1.0, 0.0)]),
+    goal_infeasible(_, _).
+test(too_heavy, [O, F, M] == [safe_box, 490.5, 10.0]) :-
+    set_fixture_world([crate-pose(1.0, -1.0, 0.0), safe_box-pose(0.6, 0.0, 0.0)]),
+    goal_infeasible(O, fixed(too_heavy(F0, M))),
+    F is round(F0*10)/10.
+test(goal_inside_a_fixed_body, R == goal_inside(pillar)) :-
+    % a pillar 1.6 m wide round the goal circle (radius 0.5)
+    fixture_world([crate-pose(1.0, -1.0, 0.0), pillar-pose(0.1, 0.0, 0.0)], world(Bodies0, Goal, Physics)),
+    select(body(pillar, Pose, _, Mass, Anchored), Bodies0, Others),
+    replace_world(world([body(pillar, Pose, size(0.8, 0.8, 0.5), Mass, Anchored)|Others], Goal, Physics)),
+    goal_infeasible(pillar, R).
+test(a_fixed_body_on_the_goal_centre, R == fixed(predefined)) :-
+    set_fixture_world([crate-pose(1.0, -1.0, 0.0), pillar-pose(0.1, 0.0, 0.0)]),
+    goal_infeasible(pillar, R).
+test(fixed_body_reaching_into_the_goal, R == fixed(predefined)) :-
+    set_fixture_world([crate-pose(1.0, -1.0, 0.0), pillar-pose(0.45, 0.0, 0.0)]),
+    goal_infeasible(pillar, R).
+test(both_regions_blocked_by_fixed_bodies, R == stuck([blocked(trolley_ny, shelf), blocked(trolley_py, pillar)])) :-
+    set_fixture_world([crate-pose(1.0, -1.0, 0.0), trolley-pose(0.0, 0.0, 0.0), pillar-pose(0.0, 0.75, 0.0),
+                       shelf-pose(0.0, -0.75, 0.0)]),
+    goal_infeasible(trolley, R0),
+    R0 = stuck(Stops), msort(Stops, Sorted), R = stuck(Sorted).
+test(both_pushes_run_into_fixed_bodies, R == stuck([obstructed(trolley_ny, pillar), obstructed(trolley_py, shelf)])) :-
+    % pushed 1.0 m either way along y to clear the goal: the pillar and the shelf stand 1.2 m away
+    set_fixture_world([crate-pose(1.0, -1.0, 0.0), trolley-pose(0.0, 0.0, 0.0), pillar-pose(0.0, 1.2, 0.0),
+                       shelf-pose(0.0, -1.2, 0.0)]),
+    goal_infeasible(trolley, R0),
+    R0 = stuck(Stops), msort(Stops, Sorted), R = stuck(Sorted).
+test(a_push_that_clears_the_goal_first_is_no_proof, fail) :-
+    % the push from trolley_py runs into the shelf, the one from trolley_ny leaves the goal (1.0 m up)
+    % before it reaches the pillar, 1.8 m away
+    set_fixture_world([crate-pose(1.0, -1.0, 0.0), trolley-pose(0.0, 0.0, 0.0), pillar-pose(0.0, 1.8, 0.0),
+                       shelf-pose(0.0, -1.2, 0.0)]),
+    goal_infeasible(trolley, _).
+test(a_region_taken_by_a_movable_body_is_no_proof, fail) :-
+    % pushed up from trolley_ny it runs into the pillar; trolley_py's region holds the crate, which can be moved
+    set_fixture_world([trolley-pose(0.0, 0.0, 0.0), crate-pose(0.0, 0.75, 0.0), pillar-pose(0.0, 1.2, 0.0)]),
+    goal_infeasible(trolley, _).
+
+:- end_tests(goal_infeasible).
+
+:- begin_tests(infeasibility_message, [setup(load_fixture)]).
+
+test(too_heavy, T == "goal occupied by 'safe_box': fixed (too heavy: 490.5 N of friction > maxPushForce 10.0 N)") :-
+    infeasibility_message(safe_box, fixed(too_heavy(490.5, 10.0)), T).
+test(stuck, T == "'trolley' cannot leave the goal: trolley_ny blocked by 'shelf', pushed from trolley_py it runs into 'pillar' (fixed)") :-
+    infeasibility_message(trolley, stuck([blocked(trolley_ny, shelf), obstructed(trolley_py, pillar)]), T).
+test(goal_inside, T == "the goal region lies inside 'pillar' (fixed)") :-
+    infeasibility_message(pillar, goal_inside(pillar), T).
+test(anchored, T == "goal occupied by 'shelf': fixed (anchored)") :-
+    infeasibility_message(shelf, fixed(anchored), T).
+
+:- end_tests(infeasibility_message).

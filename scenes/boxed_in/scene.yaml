@@ -1,0 +1,16 @@
+# Infeasible: the car on the goal between two anchored pillars, one in each of its manipulation regions: it can be pushed neither from the front nor from the rear.
+# Written by scripts/make_scenes; geometry and inertia are in ../models.
+name: boxed_in
+ontology: boxed_in.owl
+bounds: {x: [-3.5, 3.5], y: [-2.5, 2.5]}
+physics: {friction: 0.5, gravity: 9.81, step: 0.01, cfm: 1.0e-5, erp: 0.2}
+goal: [1.2, 0.6]
+bodies:
+  - {name: robot, urdf: ../models/robot.urdf, pose: [-2.2, -1.2, 0.0]}
+  - {name: car, urdf: ../models/car.urdf, pose: [1.2, 0.6, 0.0]}
+  - {name: pillar_1, urdf: ../models/pillar.urdf, pose: [1.95, 0.6, 0.0]}
+  - {name: pillar_2, urdf: ../models/pillar.urdf, pose: [0.45, 0.6, 0.0]}
+  - {name: wall_north, urdf: ../models/wall_long.urdf, pose: [0.0, 2.1, 0.0]}
+  - {name: wall_south, urdf: ../models/wall_long.urdf, pose: [0.0, -2.1, 0.0]}
+  - {name: wall_east, urdf: ../models/wall_short.urdf, pose: [3.1, 0.0, 0.0]}
+  - {name: wall_west, urdf: ../models/wall_short.urdf, pose: [-3.1, 0.0, 0.0]}
