@@ -22,12 +22,12 @@ catkin_python_setup()
 
 add_message_files(DIRECTORY msg FILES
   BodyFacts.msg ManipulationRegion.msg ObjectAction.msg ObjectClass.msg RegionValidity.msg PlanBody.msg PlanRegion.msg
-  ObjectEffectiveClass.msg GoalInfeasibility.msg)
+  ObjectEffectiveClass.msg GoalInfeasibility.msg ClearingStep.msg)
 add_service_files(DIRECTORY srv FILES
   PrologQuery.srv PrologNextSolution.srv PrologFinish.srv
   ObjectClassification.srv ActionType.srv DetermineGoalRegion.srv ValidRegion.srv
   ManipulationRegions.srv TaskKnowledge.srv UpdateWorld.srv LoadScene.srv Plan.srv EffectiveClass.srv
-  GoalInfeasible.srv)
+  GoalInfeasible.srv ClearingPlan.srv)
 add_action_files(DIRECTORY action FILES Plan.action)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs nav_msgs actionlib_msgs)
 

@@ -366,6 +366,9 @@ allowed_predicate(task_knowledge, [4]).
 allowed_predicate(effective_class, [3]).
 allowed_predicate(goal_infeasible, [2]).
 allowed_predicate(infeasibility_message, [3]).
+allowed_predicate(clearing_plan, [2]).
+allowed_predicate(max_clearing_depth, [1]).
+allowed_predicate(purpose_text, [2]).
 % the scene's individuals (module ontology) and the world facts (module world_state)
 allowed_predicate(individual, [2]).
 allowed_predicate(individual_of, [2]).

@@ -1,7 +1,10 @@
 :- module(task,
           [ effective_class/3,          % ?Obj, ?Class, ?Reason
             goal_infeasible/2,          % ?Obj, ?Reason
-            infeasibility_message/3     % +Obj, +Reason, -Text
+            infeasibility_message/3,    % +Obj, +Reason, -Text
+            clearing_plan/2,            % -Steps, -Cost
+            purpose_text/2,             % +Purpose, -Text
+            max_clearing_depth/1        % -Depth
           ]).
 :- set_prolog_flag(optimise, true).
 :- use_module(ontology).
@@ -25,7 +28,10 @@ Over the abstract knowledge K (module manipulation) and the current world
     admits is stopped by fixed bodies (its manipulation region lies in one,
     or its footprint, swept along the push as far as the goal needs, runs
     into one). Only bodies that are fixed whatever happens count: a region
-    taken by a movable body is no proof, since that body can be moved.
+    taken by a movable body is no proof, since that body can be moved;
+  - clearing_plan/2 is the task planner for that case: which bodies to
+    move first, from which region, which way and how far, so that the goal
+    can be freed.
 */
 
 %!  effective_class(?Obj, ?Class, ?Reason) is nondet.
@@ -192,3 +198,182 @@ stop_text(blocked(Element, Body), Text) :-
     format(atom(Text), "~w blocked by '~w'", [Element, Body]).
 stop_text(obstructed(Element, Body), Text) :-
     format(atom(Text), "pushed from ~w it runs into '~w'", [Element, Body]).
+
+%!  clearing_plan(-Steps, -Cost) is semidet.
+%
+%   The cheapest ordered list of pushes that frees the goal region when an
+%   occupier cannot simply be pushed off it: a movable body in one of its
+%   manipulation regions, or in the way of its push, is moved first, from
+%   one of its own regions, far enough to clear the region or the path; a
+%   blocker that is itself blocked is cleared the same way, up to
+%   max_clearing_depth/1 levels; several occupiers are freed in the cheapest
+%   order. Each step is
+%
+%       push(Body, Element, Dx, Dy, Distance, Purpose, Target, StepCost)
+%
+%   (push Body from Element along the unit vector (Dx, Dy) by at least
+%   Distance metres) where Purpose is free_goal, clear_region(Of, OfElement)
+%   or clear_path(Of, OfElement), and Target what the step must clear: goal
+%   or the world box(Cx, Cy, Yaw, Hx, Hy) Body must leave. The cost of a step
+%   is the robot's approach (straight, from where the previous step left it)
+%   plus the push; Cost is their sum. A chain that comes back to a body it is
+%   clearing for is not followed (mutual blockers), one that meets a fixed
+%   body is given up. Fails when the goal is free, when goal_infeasible/2
+%   has a proof, or when no order of pushes within the depth frees it.
+
+clearing_plan(Steps, Cost) :-
+    findall(O, ( determine_goal_region(O), O \== null ), Occupiers),
+    Occupiers \== [],
+    \+ goal_infeasible(_, _),
+    task_knowledge(Robot, _, _, _),
+    once(world_body(Robot, pose(RX, RY, _), _, _, _)),
+    aggregate_all(min(C, S), occupiers_cleared(Occupiers, s([], RX, RY), S, C), min(Cost, Steps)).
+
+%!  max_clearing_depth(-Depth) is det.
+%
+%   How many bodies a chain of blockers may have, the occupier included.
+
+max_clearing_depth(4).
+
+clearing_margin(0.05).          % m a cleared body is pushed beyond what it must leave
+
+occupiers_cleared(Occupiers, S0, Steps, Cost) :-
+    permutation(Occupiers, Order),
+    clear_in_order(Order, S0, Steps, Cost).
+
+clear_in_order([], _, [], 0).
+clear_in_order([O|Os], S0, Steps, Cost) :-
+    max_clearing_depth(Depth),
+    (   off_goal(S0, O)
+    ->  Steps0 = [], Cost0 = 0, S1 = S0
+    ;   cleared(O, goal, free_goal, Depth, [], S0, S1, Steps0, Cost0)
+    ),
+    clear_in_order(Os, S1, Steps1, Cost1),
+    append(Steps0, Steps1, Steps),
+    Cost is Cost0 + Cost1.
+
+%   cleared(+Body, +Target, +Purpose, +Depth, +Chain, +S0, -S, -Steps, -Cost):
+%   Steps push Body clear of Target (goal or a box) in state S0, after the
+%   pushes that clear its region and its path; S is the state after them.
+%   States are s(Moved, RobotX, RobotY), Moved the Body-Pose of moved bodies.
+
+cleared(Body, Target, Purpose, Depth, Chain, S0, S, Steps, Cost) :-
+    Depth > 0,
+    \+ memberchk(Body, Chain),
+    action_type(Body, Element, push),
+    push_geometry(S0, Body, Element, Region, Dx, Dy),
+    needed_push(S0, Body, Element, Target, Dx, Dy, Distance),
+    Distance > 0,
+    body_pose(S0, Body, pose(X, Y, Yaw)),
+    X1 is X + Dx*Distance, Y1 is Y + Dy*Distance,
+    (   Target == goal -> true ; \+ on_goal(Body, pose(X1, Y1, Yaw)) ),
+    footprint(S0, Body, Footprint),
+    sweep(Footprint, Dx, Dy, Distance, Path),
+    Inner is Depth - 1,
+    Chain1 = [Body|Chain],
+    in_the_way(S0, Region, [Body], RegionBlockers),
+    in_the_way(S0, Path, [Body], PathBlockers),
+    clear_all(RegionBlockers, Region, clear_region(Body, Element), Inner, Chain1, S0, S1, Steps1, Cost1),
+    clear_all(PathBlockers, Path, clear_path(Body, Element), Inner, Chain1, S1, S2, Steps2, Cost2),
+    S2 = s(Moved, RX, RY),
+    push_geometry(S2, Body, Element, box(Cx, Cy, _, _, _), _, _),
+    StepCost is sqrt((Cx-RX)**2 + (Cy-RY)**2) + Distance,
+    target_term(Target, TargetTerm),
+    Step = push(Body, Element, Dx, Dy, Distance, Purpose, TargetTerm, StepCost),
+    EndX is Cx + Dx*Distance, EndY is Cy + Dy*Distance,
+    ( selectchk(Body-_, Moved, Others) -> true ; Others = Moved ),
+    S = s([Body-pose(X1, Y1, Yaw)|Others], EndX, EndY),
+    append([Steps1, Steps2, [Step]], Steps),
+    Cost is Cost1 + Cost2 + StepCost.
+
+clear_all([], _, _, _, _, S, S, [], 0).
+clear_all([B|Bs], Box, Purpose, Depth, Chain, S0, S, Steps, Cost) :-
+    cleared(B, box(Box), Purpose, Depth, Chain, S0, S1, Steps0, Cost0),
+    clear_all(Bs, Box, Purpose, Depth, Chain, S1, S, Steps1, Cost1),
+    append(Steps0, Steps1, Steps),
+    Cost is Cost0 + Cost1.
+
+target_term(goal, goal).
+target_term(box(Box), Box).
+
+%   in_the_way(+S, +Box, +Except, -Blockers): the movable bodies (the robot
+%   and Except aside) overlapping Box in S; fails when a fixed one does.
+
+in_the_way(S, Box, Except, Blockers) :-
+    task_knowledge(Robot, _, _, _),
+    findall(B-Anchored, ( world_body(B, _, _, _, Anchored),
+                          B \== Robot, \+ memberchk(B, Except),
+                          footprint(S, B, F), boxes_overlap(Box, F) ),
+            Found),
+    forall(member(B-Anchored, Found), \+ always_fixed(B, Anchored)),
+    pairs_keys(Found, Blockers).
+
+%   needed_push(+S, +Body, +Element, +Target, +Dx, +Dy, -Distance): how far
+%   Body must be pushed along (Dx, Dy) to clear Target.
+
+needed_push(S, Body, Element, goal, _, _, Distance) :-
+    manipulation_region(Body, Element, box(_, _, FaceYaw, _, _), _),
+    body_pose(S, Body, Pose),
+    world_body(Body, _, size(Hx, Hy, _), _, _),
+    Nx is -cos(FaceYaw), Ny is -sin(FaceYaw),
+    remaining_push(Pose, Hx, Hy, Nx, Ny, Travel),
+    clearing_margin(Margin),
+    Distance is Travel + Margin.
+needed_push(S, Body, _, box(Box), Dx, Dy, Distance) :-
+    footprint(S, Body, Footprint),
+    projection_along(Footprint, Dx, Dy, MinB, _),
+    projection_along(Box, Dx, Dy, _, MaxBox),
+    clearing_margin(Margin),
+    Distance is MaxBox - MinB + Margin.
+
+projection_along(box(Cx, Cy, Yaw, Hx, Hy), Ux, Uy, Min, Max) :-
+    Centre is Cx*Ux + Cy*Uy,
+    Radius is Hx*abs(cos(Yaw)*Ux + sin(Yaw)*Uy) + Hy*abs(-sin(Yaw)*Ux + cos(Yaw)*Uy),
+    Min is Centre - Radius,
+    Max is Centre + Radius.
+
+%   push_geometry(+S, +Body, +Element, -Region, -Dx, -Dy): the manipulation
+%   region of Element in S (world) and the push direction (world, unit).
+
+push_geometry(S, Body, Element, Region, Dx, Dy) :-
+    manipulation_region(Body, Element, Local, _),
+    body_pose(S, Body, Pose),
+    box_to_world(Pose, Local, Region),
+    Region = box(_, _, FaceYaw, _, _),
+    Dx is -cos(FaceYaw), Dy is -sin(FaceYaw).
+
+sweep(box(Cx, Cy, Yaw, Hx, Hy), Dx, Dy, Distance, box(SCx, SCy, Yaw, SHx, SHy)) :-
+    SCx is Cx + Dx*Distance/2, SCy is Cy + Dy*Distance/2,
+    Along is cos(Yaw)*Dx + sin(Yaw)*Dy, Across is -sin(Yaw)*Dx + cos(Yaw)*Dy,
+    SHx is Hx + abs(Along)*Distance/2,
+    SHy is Hy + abs(Across)*Distance/2.
+
+body_pose(s(Moved, _, _), Body, Pose) :-
+    (   memberchk(Body-P, Moved)
+    ->  Pose = P
+    ;   world_body(Body, Pose, _, _, _)
+    ).
+
+footprint(S, Body, box(X, Y, Yaw, Hx, Hy)) :-
+    body_pose(S, Body, pose(X, Y, Yaw)),
+    world_body(Body, _, size(Hx, Hy, _), _, _).
+
+off_goal(S, Body) :-
+    body_pose(S, Body, Pose),
+    \+ on_goal(Body, Pose).
+
+on_goal(Body, pose(X, Y, Yaw)) :-
+    world_body(Body, _, size(Hx, Hy, _), _, _),
+    world_goal(Gx, Gy),
+    task_knowledge(_, R, _, _),
+    box_circle_overlap(box(X, Y, Yaw, Hx, Hy), Gx, Gy, R).
+
+%!  purpose_text(+Purpose, -Text) is det.
+%
+%   What a step of a clearing plan is for, in words.
+
+purpose_text(free_goal, "to clear the goal").
+purpose_text(clear_region(Of, Element), Text) :-
+    format(string(Text), "to clear ~w of '~w'", [Element, Of]).
+purpose_text(clear_path(Of, Element), Text) :-
+    format(string(Text), "out of the way of '~w' pushed from ~w", [Of, Element]).

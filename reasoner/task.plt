@@ -85,3 +85,42 @@ test(anchored, T == "goal occupied by 'shelf': fixed (anchored)") :-
     infeasibility_message(shelf, fixed(anchored), T).
 
 :- end_tests(infeasibility_message).
+
+:- begin_tests(clearing_plan, [setup(load_fixture), cleanup(set_fixture_world([]))]).
+
+% the trolley on the goal; its push from trolley_py (down) runs into the pillar 1.2 m below
+
+test(a_direct_push_is_a_one_step_plan, Steps == [push(trolley, trolley_ny)]) :-
+    set_fixture_world([crate-pose(1.5, -1.5, 0.0), trolley-pose(0.0, 0.0, 0.0), pillar-pose(0.0, -1.2, 0.0)]),
+    clearing_plan(Plan, _),
+    maplist(step_summary, Plan, Steps).
+test(a_blocker_in_the_path_is_moved_first, [Body, Purpose] == [crate, clear_path(trolley, trolley_ny)]) :-
+    set_fixture_world([crate-pose(0.0, 0.75, 0.0), trolley-pose(0.0, 0.0, 0.0), pillar-pose(0.0, -1.2, 0.0)]),
+    clearing_plan([First, Second], Cost),
+    First = push(Body, _, Dx, Dy, Distance, Purpose, box(_, _, _, _, _), _),
+    Second = push(trolley, trolley_ny, _, _, _, free_goal, goal, _),
+    abs(Dy) < 1.0e-9, abs(Dx) =:= 1.0,          % sideways: the shortest way out of the trolley's path
+    Distance > 0.4, Distance < 0.5,             % 0.3 (trolley half width) + 0.1 (crate) + margin
+    Cost > 0.
+test(mutual_blockers_do_not_loop) :-
+    % the trolley can go only down, pushed from trolley_py, where the crate is; the crate can go only down,
+    % into the trolley (the pillar, the safe box and the shelf hold it on the other three sides)
+    set_fixture_world([crate-pose(0.0, 0.75, 0.0), trolley-pose(0.0, 0.0, 0.0), pillar-pose(0.5, 0.75, 0.0),
+                       safe_box-pose(-0.6, 0.75, 0.0), shelf-pose(0.0, 1.3, 0.0)]),
+    \+ goal_infeasible(_, _),                   % a movable body is in the way: no proof
+    \+ clearing_plan(_, _).
+test(no_plan_when_the_goal_is_free, fail) :-
+    set_fixture_world([crate-pose(1.5, -1.5, 0.0)]),
+    clearing_plan(_, _).
+test(no_plan_when_infeasible, fail) :-
+    set_fixture_world([crate-pose(1.5, -1.5, 0.0), trolley-pose(0.0, 0.0, 0.0), pillar-pose(0.0, 0.75, 0.0),
+                       shelf-pose(0.0, -0.75, 0.0)]),
+    clearing_plan(_, _).
+test(two_occupiers_are_both_freed, Bodies == [crate, trolley]) :-
+    set_fixture_world([crate-pose(0.45, 0.0, 0.0), trolley-pose(-0.2, 0.0, 0.0)]),
+    clearing_plan(Plan, _),
+    findall(B, member(push(B, _, _, _, _, free_goal, goal, _), Plan), Bs), msort(Bs, Bodies).
+
+:- end_tests(clearing_plan).
+
+step_summary(push(Body, Element, _, _, _, _, _, _), push(Body, Element)).

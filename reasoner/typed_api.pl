@@ -1,6 +1,7 @@
 :- module(typed_api,
           [ region_row/7,               % ?Obj, ?Element, -Cx, -Cy, -Yaw, -Hx, -Hy
-            infeasibility_row/3         % ?Obj, -ReasonText, -Explanation
+            infeasibility_row/3,        % ?Obj, -ReasonText, -Explanation
+            clearing_step_row/13        % the steps of clearing_plan/2, in order
           ]).
 :- use_module(manipulation).
 :- use_module(task).
@@ -27,3 +28,18 @@ infeasibility_row(Obj, ReasonText, Explanation) :-
     goal_infeasible(Obj, Reason),
     format(string(ReasonText), "~q", [Reason]),
     infeasibility_message(Obj, Reason, Explanation).
+
+%!  clearing_step_row(-Body, -Element, -Dx, -Dy, -Distance, -Purpose, -TargetIsGoal, -Cx, -Cy, -Yaw, -Hx, -Hy,
+%!                    -Cost) is nondet.
+%
+%   The steps of clearing_plan/2, in order, flattened: TargetIsGoal is true
+%   when the step frees the goal, false when Body must leave the box.
+
+clearing_step_row(Body, Element, Dx, Dy, Distance, Purpose, TargetIsGoal, Cx, Cy, Yaw, Hx, Hy, Cost) :-
+    clearing_plan(Steps, _),
+    member(push(Body, Element, Dx, Dy, Distance, Why, Target, Cost), Steps),
+    purpose_text(Why, Purpose),
+    (   Target == goal
+    ->  TargetIsGoal = true, Cx = 0.0, Cy = 0.0, Yaw = 0.0, Hx = 0.0, Hy = 0.0
+    ;   TargetIsGoal = false, Target = box(Cx, Cy, Yaw, Hx, Hy)
+    ).

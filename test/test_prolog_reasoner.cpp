@@ -159,3 +159,23 @@ int main(int argc, char** argv)
   testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();
 }
+
+TEST_F(PrologReasonerTest, AClearingPlanThreeBodiesDeep)
+{
+  // chain_2: a crate in the cart's front region, the cart across the car's front region, pillars beyond
+  PrologReasoner& r = *reasoner_;
+  const Scene chain = loadScene(kSource + "/scenes/chain_2/scene.yaml");
+  r.loadScene(chain.owl_file);
+  r.updateWorld(chain.initialWorldFacts());
+  const auto steps = r.clearingPlan();
+  ASSERT_EQ(steps.size(), 3u);
+  EXPECT_EQ(steps[0].object, "crate_1");
+  EXPECT_EQ(steps[0].purpose, "to clear cart_1_front of 'cart_1'");
+  EXPECT_EQ(steps[1].object, "cart_1");
+  EXPECT_EQ(steps[1].element, "cart_1_front");
+  EXPECT_NEAR(steps[1].distance, 0.8, 1e-9);
+  EXPECT_EQ(steps[2].object, "car");
+  EXPECT_TRUE(steps[2].target_is_goal);
+  EXPECT_FALSE(steps[0].target_is_goal);
+  EXPECT_TRUE(r.goalInfeasibility().empty());
+}

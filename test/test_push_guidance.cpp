@@ -156,3 +156,47 @@ TEST(PushGuidance, AnOccupierWithoutAValidRegionIsNamed)
   EXPECT_EQ(g.guidance.manipulationStep(poses, g.kappa(poses).get()),
             "free the goal: 'car' has no valid manipulation region");
 }
+
+TEST(PushGuidance, AClearingPlanIsFollowedStepByStep)
+{
+  // chain_1: a cart across the car's front region, a pillar ahead of the car (its rear push is obstructed)
+  static const Scene chain = loadScene(kSource + "/scenes/chain_1/scene.yaml");
+  Guided g(chain);
+  const auto kappa = g.kappa(g.start);
+  ASSERT_EQ(kappa->clearing_plan.size(), 2u);
+  const size_t cart = bodyIndex(chain, "cart_1"), car = bodyIndex(chain, "car");
+  const auto first = g.guidance.choosePush(g.start, *kappa);
+  ASSERT_TRUE(first);
+  EXPECT_EQ(g.knowledge.regions[first->region].body, cart);
+  EXPECT_EQ(g.guidance.manipulationStep(g.start, kappa.get()),
+            "push 'cart_1' from cart_1_rear (0.75 m to clear car_front of 'car')");  // the plan adds a margin
+  EXPECT_GT(first->cost, kappa->clearing_plan[0].later_cost);  // the later step's cost is counted in
+
+  // the cart half way out of the region: the same step, less to go; the goal distance shrinks with it
+  auto halfway = g.start;
+  halfway[cart].y += 0.4;
+  EXPECT_EQ(g.guidance.choosePush(halfway, *kappa)->region, first->region);
+  EXPECT_LT(g.guidance.goalDistance(halfway, *kappa), g.guidance.goalDistance(g.start, *kappa));
+
+  // the cart out of the region: the next step, the car from its front region
+  auto cleared = g.start;
+  cleared[cart].y += 0.85;
+  EXPECT_TRUE(g.guidance.stepAchieved(cleared, kappa->clearing_plan[0]));
+  const auto second = g.guidance.choosePush(cleared, *kappa);
+  ASSERT_TRUE(second);
+  EXPECT_EQ(g.knowledge.regions[second->region].body, car);
+  EXPECT_EQ(g.knowledge.regions[second->region].element, "car_front");
+  EXPECT_LT(g.guidance.goalDistance(cleared, *kappa), g.guidance.goalDistance(halfway, *kappa));
+
+  // both achieved: no step is left; kappa of that situation leads to the goal
+  auto done = cleared;
+  done[car].x -= 1.0;
+  EXPECT_EQ(g.guidance.plannedStep(done, *kappa), nullptr);
+  EXPECT_EQ(g.guidance.manipulationStep(done, g.kappa(done).get()), "reach the goal");
+}
+
+TEST(PushGuidance, APushRule7CanDoIsNoPlan)
+{
+  Guided g(paperRoom());  // the car can be pushed off the goal directly: the one-step plan is left to rule 7
+  EXPECT_TRUE(g.kappa(g.start)->clearing_plan.empty());
+}

@@ -204,6 +204,26 @@ std::vector<GoalInfeasibility> PrologReasoner::goalInfeasibility()
   return result;
 }
 
+std::vector<ClearingStep> PrologReasoner::clearingPlan()
+{
+  std::vector<ClearingStep> result;
+  for (const auto& row : engine_.solutions("typed_api", "clearing_step_row", std::vector<PrologArg>(13, PrologArg::var())))
+  {
+    ClearingStep step;
+    step.object = text(row[0]);
+    step.element = text(row[1]);
+    step.dx = number(row[2]);
+    step.dy = number(row[3]);
+    step.distance = number(row[4]);
+    step.purpose = text(row[5]);
+    step.target_is_goal = text(row[6]) == "true";
+    step.target = {number(row[7]), number(row[8]), number(row[9]), number(row[10]), number(row[11])};
+    step.cost = number(row[12]);
+    result.push_back(step);
+  }
+  return result;
+}
+
 std::string PrologReasoner::sceneName()
 {
   const auto rows = engine_.solutions("ontology", "scene_loaded", {PrologArg::var()});

@@ -72,6 +72,7 @@ ReasonerServices::ReasonerServices(ros::NodeHandle& nh)
   services_.push_back(nh.advertiseService("task_knowledge", &ReasonerServices::taskKnowledge, this));
   services_.push_back(nh.advertiseService("effective_class", &ReasonerServices::effectiveClass, this));
   services_.push_back(nh.advertiseService("goal_infeasible", &ReasonerServices::goalInfeasible, this));
+  services_.push_back(nh.advertiseService("clearing_plan", &ReasonerServices::clearingPlan, this));
   services_.push_back(nh.advertiseService("update_world", &ReasonerServices::updateWorld, this));
   services_.push_back(nh.advertiseService("load_scene", &ReasonerServices::loadScene, this));
   reaper_ = nh.createTimer(ros::Duration(std::max(0.05, queryServerOption("idle_timeout") / 4.0)),
@@ -258,6 +259,30 @@ bool ReasonerServices::goalInfeasible(GoalInfeasible::Request&, GoalInfeasible::
       m.reason = a.reason;
       m.explanation = a.explanation;
       res.solutions.push_back(m);
+    }
+  });
+}
+
+bool ReasonerServices::clearingPlan(ClearingPlan::Request&, ClearingPlan::Response& res)
+{
+  return answer(res, "clearing_plan", [&] {
+    for (const auto& s : reasoner_->clearingPlan())
+    {
+      ClearingStep m;
+      m.object = s.object;
+      m.element = s.element;
+      m.dx = s.dx;
+      m.dy = s.dy;
+      m.distance = s.distance;
+      m.purpose = s.purpose;
+      m.target_is_goal = s.target_is_goal;
+      m.cx = s.target.cx;
+      m.cy = s.target.cy;
+      m.yaw = s.target.yaw;
+      m.hx = s.target.hx;
+      m.hy = s.target.hy;
+      m.cost = s.cost;
+      res.steps.push_back(m);
     }
   });
 }

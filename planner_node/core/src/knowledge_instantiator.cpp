@@ -75,6 +75,35 @@ std::shared_ptr<const InstantiatedKnowledge> KnowledgeInstantiator::instantiate(
   return answer;
 }
 
+std::vector<PlannedPush> KnowledgeInstantiator::plannedPushes(const std::vector<ClearingStep>& steps) const
+{
+  std::vector<PlannedPush> plan;
+  if (steps.size() < 2)  // one push of the occupier: rule 7 already leads there
+    return plan;
+  for (const auto& step : steps)
+  {
+    PlannedPush push;
+    push.region = knowledge_.regions.size();
+    for (size_t r = 0; r < knowledge_.regions.size(); ++r)
+      if (knowledge_.regions[r].element == step.element && scene_.bodies[knowledge_.regions[r].body].name == step.object)
+        push.region = r;
+    if (push.region == knowledge_.regions.size())
+      throw ReasonerError("clearing_plan/2 pushes '" + step.object + "' from '" + step.element +
+                          "', which is no manipulation region of K");
+    push.target_is_goal = step.target_is_goal;
+    push.target = step.target;
+    push.purpose = step.purpose;
+    plan.push_back(push);
+  }
+  double later = 0.0;
+  for (size_t i = steps.size(); i-- > 0;)
+  {
+    plan[i].later_cost = later;
+    later += steps[i].cost;
+  }
+  return plan;
+}
+
 std::shared_ptr<InstantiatedKnowledge> KnowledgeInstantiator::askReasoner(const std::vector<Pose2D>& poses)
 {
   ++statistics_.reasoner_queries;
@@ -106,6 +135,8 @@ std::shared_ptr<InstantiatedKnowledge> KnowledgeInstantiator::askReasoner(const 
     for (size_t b = 0; b < scene_.bodies.size(); ++b)
       if (scene_.bodies[b].name == answer.object)
         kappa->effective_class[b] = bodyClassNamed(answer.effective_class);
+  if (!kappa->goal_occupants.empty())
+    kappa->clearing_plan = plannedPushes(reasoner_.clearingPlan());
   return kappa;
 }
 

@@ -75,18 +75,58 @@ bool PushGuidance::pushObstructed(const std::vector<Pose2D>& poses, const Instan
   return false;
 }
 
-double PushGuidance::pushCost(const std::vector<Pose2D>& poses, size_t region) const
+double PushGuidance::robotToRegion(const std::vector<Pose2D>& poses, size_t region) const
 {
   const Pose2D& robot = poses[knowledge_.robot];
   const RegionModel& model = knowledge_.regions[region];
   const PlanarBox box = toWorld(poses[model.body], model.local);
-  const double to_region = pointInBox(robot.x, robot.y, box) ? 0.0 : std::hypot(robot.x - box.cx, robot.y - box.cy);
-  return to_region + remainingPush(poses, region);
+  return pointInBox(robot.x, robot.y, box) ? 0.0 : std::hypot(robot.x - box.cx, robot.y - box.cy);
+}
+
+double PushGuidance::pushCost(const std::vector<Pose2D>& poses, size_t region) const
+{
+  return robotToRegion(poses, region) + remainingPush(poses, region);
+}
+
+bool PushGuidance::stepAchieved(const std::vector<Pose2D>& poses, const PlannedPush& step) const
+{
+  const size_t body = knowledge_.regions[step.region].body;
+  if (step.target_is_goal)
+    return goalPenetration(poses, body) <= 0.0;
+  return !boxesOverlap(toWorld(poses[body], footprints_[body]), step.target);
+}
+
+const PlannedPush* PushGuidance::plannedStep(const std::vector<Pose2D>& poses, const InstantiatedKnowledge& kappa) const
+{
+  for (const auto& step : kappa.clearing_plan)
+    if (!stepAchieved(poses, step))
+      return &step;
+  return nullptr;
+}
+
+double PushGuidance::stepCost(const std::vector<Pose2D>& poses, const PlannedPush& step) const
+{
+  if (step.target_is_goal)
+    return pushCost(poses, step.region);
+  // how far the body must still go along the push until its footprint has left the target box
+  const RegionModel& model = knowledge_.regions[step.region];
+  const double push = poses[model.body].yaw + model.local.yaw + M_PI;
+  const double ux = std::cos(push), uy = std::sin(push);
+  const auto extent = [&](const PlanarBox& b) {
+    return b.hx * std::abs(std::cos(b.yaw) * ux + std::sin(b.yaw) * uy) +
+           b.hy * std::abs(-std::sin(b.yaw) * ux + std::cos(b.yaw) * uy);
+  };
+  const PlanarBox footprint = toWorld(poses[model.body], footprints_[model.body]);
+  const double body_min = footprint.cx * ux + footprint.cy * uy - extent(footprint);
+  const double target_max = step.target.cx * ux + step.target.cy * uy + extent(step.target);
+  return robotToRegion(poses, step.region) + std::max(0.0, target_max - body_min);
 }
 
 std::optional<PushGuidance::PushChoice> PushGuidance::choosePush(const std::vector<Pose2D>& poses,
                                                                  const InstantiatedKnowledge& kappa) const
 {
+  if (const PlannedPush* step = plannedStep(poses, kappa))
+    return PushChoice{step->region, stepCost(poses, *step) + step->later_cost};
   std::optional<PushChoice> best;
   for (const size_t r : biasRegions(knowledge_, kappa))
   {
@@ -99,6 +139,8 @@ std::optional<PushGuidance::PushChoice> PushGuidance::choosePush(const std::vect
 
 double PushGuidance::goalDistance(const std::vector<Pose2D>& poses, const InstantiatedKnowledge& kappa) const
 {
+  if (const PlannedPush* step = plannedStep(poses, kappa))
+    return stepCost(poses, *step) + step->later_cost;
   const auto occupant = constrainedGoalOccupant(knowledge_, kappa);
   if (!occupant)
     return robotDistanceToGoal(poses);
@@ -135,6 +177,14 @@ std::array<double, 2> PushGuidance::detourAround(const Pose2D& body, const Plana
 
 std::string PushGuidance::manipulationStep(const std::vector<Pose2D>& poses, const InstantiatedKnowledge* kappa) const
 {
+  if (const PlannedPush* step = kappa ? plannedStep(poses, *kappa) : nullptr)
+  {
+    const RegionModel& model = knowledge_.regions[step->region];
+    char still[32];
+    std::snprintf(still, sizeof still, "%.2f", stepCost(poses, *step) - robotToRegion(poses, step->region));
+    return "push '" + scene_.bodies[model.body].name + "' from " + model.element + " (" + still + " m " +
+           step->purpose + ")";
+  }
   const auto occupant = kappa ? constrainedGoalOccupant(knowledge_, *kappa) : std::nullopt;
   if (!occupant)
     return "reach the goal";

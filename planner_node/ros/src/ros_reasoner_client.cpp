@@ -9,6 +9,7 @@
 #include <ontological_planner/ValidRegion.h>
 #include <ontological_planner/EffectiveClass.h>
 #include <ontological_planner/GoalInfeasible.h>
+#include <ontological_planner/ClearingPlan.h>
 
 namespace ontological_planner
 {
@@ -17,7 +18,7 @@ RosReasonerClient::RosReasonerClient(ros::NodeHandle& nh, const std::string& rea
 {
   for (const char* service : {"load_scene", "update_world", "object_classification", "action_type",
                               "manipulation_regions", "determine_goal_region", "valid_region", "task_knowledge",
-                              "effective_class", "goal_infeasible"})
+                              "effective_class", "goal_infeasible", "clearing_plan"})
     if (!ros::service::waitForService(node_ + "/" + service, ros::Duration(wait_timeout)))
       throw core::ReasonerError("reasoner " + node_ + " not available: no service " + node_ + "/" + service +
                                 " after " + std::to_string(wait_timeout) + " s");
@@ -133,6 +134,15 @@ std::vector<core::GoalInfeasibility> RosReasonerClient::goalInfeasibility()
   std::vector<core::GoalInfeasibility> result;
   for (const auto& s : call("goal_infeasible", GoalInfeasible()).solutions)
     result.push_back({s.object, s.reason, s.explanation});
+  return result;
+}
+
+std::vector<core::ClearingStep> RosReasonerClient::clearingPlan()
+{
+  std::vector<core::ClearingStep> result;
+  for (const auto& s : call("clearing_plan", ClearingPlan()).steps)
+    result.push_back({s.object, s.element, s.dx, s.dy, s.distance, s.purpose, s.target_is_goal != 0,
+                      {s.cx, s.cy, s.yaw, s.hx, s.hy}, s.cost});
   return result;
 }
 

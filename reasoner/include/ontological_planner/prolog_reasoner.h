@@ -38,6 +38,7 @@ public:
   TaskKnowledge taskKnowledge() override;
   std::vector<EffectiveClass> effectiveClasses() override { return effectiveClasses("", ""); }
   std::vector<GoalInfeasibility> goalInfeasibility() override;
+  std::vector<ClearingStep> clearingPlan() override;
 
   /** \brief object_classification/3 with each argument bound when non-empty. */
   std::vector<ObjectClass> objectClassification(const std::string& object, const std::string& object_type,

@@ -16,6 +16,7 @@
 #include <ontological_planner/ValidRegion.h>
 #include <ontological_planner/EffectiveClass.h>
 #include <ontological_planner/GoalInfeasible.h>
+#include <ontological_planner/ClearingPlan.h>
 #include <ros/ros.h>
 
 #include <memory>
@@ -51,6 +52,7 @@ private:
   bool validRegion(ValidRegion::Request& req, ValidRegion::Response& res);
   bool effectiveClass(EffectiveClass::Request& req, EffectiveClass::Response& res);
   bool goalInfeasible(GoalInfeasible::Request& req, GoalInfeasible::Response& res);
+  bool clearingPlan(ClearingPlan::Request& req, ClearingPlan::Response& res);
   bool manipulationRegions(ManipulationRegions::Request& req, ManipulationRegions::Response& res);
   bool taskKnowledge(TaskKnowledge::Request& req, TaskKnowledge::Response& res);
   bool updateWorld(UpdateWorld::Request& req, UpdateWorld::Response& res);

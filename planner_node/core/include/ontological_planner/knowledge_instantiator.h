@@ -52,6 +52,8 @@ public:
 
 private:
   std::shared_ptr<InstantiatedKnowledge> askReasoner(const std::vector<Pose2D>& poses);
+  /** The clearing plan's steps on K's regions, each with what the later ones cost (empty for one step). */
+  std::vector<PlannedPush> plannedPushes(const std::vector<ClearingStep>& steps) const;
 
   Reasoner& reasoner_;
   const Scene& scene_;

@@ -5,6 +5,7 @@
 #include "ontological_planner/planar_geometry.h"
 
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace ontological_planner::core
@@ -12,11 +13,24 @@ namespace ontological_planner::core
 /**
  * \brief Instantiated knowledge kappa_t of one world state: what the reasoner inferred at those poses.
  */
+/** \brief A step of the reasoner's clearing plan (clearing_plan/2), as the guidance follows it. */
+struct PlannedPush
+{
+  size_t region{0};            ///< in AbstractKnowledge::regions: the body pushed and the region it is pushed from
+  bool target_is_goal{false};  ///< the push frees the goal; otherwise the body must leave target
+  PlanarBox target;            ///< world box the body must leave
+  double later_cost{0.0};      ///< m: what the steps after this one were planned to cost
+  std::string purpose;         ///< in words
+};
+
 struct InstantiatedKnowledge
 {
   std::vector<bool> region_valid;      ///< per AbstractKnowledge::regions (rule 4); constrained bodies' only
   std::vector<size_t> goal_occupants;  ///< bodies overlapping the goal region
   std::vector<BodyClass> effective_class;  ///< per body, effective_class/3 (rule 5 applied by the reasoner)
+  /// the reasoner's clearing plan when it has more than one step (an occupier that cannot simply be pushed
+  /// off the goal, or several occupiers); empty otherwise: then rule 7 alone guides
+  std::vector<PlannedPush> clearing_plan;
 };
 
 // The rules of the paper's section II-C, one function each. Rule 6 (a propagation with a forbidden

@@ -20,6 +20,11 @@ namespace ontological_planner::core
  * occupier's valid regions, one whose push clears the goal without sweeping the body into a fixed one
  * (see pushObstructed), and of those the one with the lowest distance plus remaining push. Once the goal
  * is free, the robot is led to the goal.
+ *
+ * When kappa holds a clearing plan (the reasoner's clearing_plan/2: a blocker to move first, several
+ * occupiers), the push region is that of the first step not yet achieved at the poses (its body has left
+ * what it must clear), and its cost the robot's way to the region, the push still needed and what the
+ * later steps were planned to cost; once every step is achieved, rule 7 guides again.
  */
 class PushGuidance
 {
@@ -55,9 +60,13 @@ public:
    * none when no constrained body occupies the goal or it has no valid region.
    */
   std::optional<PushChoice> choosePush(const std::vector<Pose2D>& poses, const InstantiatedKnowledge& kappa) const;
+  /** \brief The first step of kappa's clearing plan not achieved at poses; none without a plan or once all are. */
+  const PlannedPush* plannedStep(const std::vector<Pose2D>& poses, const InstantiatedKnowledge& kappa) const;
+  /** \brief True when the body of step has left what it must clear (the goal region, or its target box). */
+  bool stepAchieved(const std::vector<Pose2D>& poses, const PlannedPush& step) const;
   /**
-   * \brief The goal distance with knowledge: while a constrained body occupies the goal, the cost of the push
-   * region (or, without one, how deep the occupier reaches into the goal plus the robot's distance to it);
+   * \brief The goal distance with knowledge: the cost of the clearing plan's step at hand, if any; else, while
+   * a constrained body occupies the goal, the cost of the push region (or, without one, how deep the occupier reaches into the goal plus the robot's distance to it);
    * otherwise the robot's distance to the goal.
    */
   double goalDistance(const std::vector<Pose2D>& poses, const InstantiatedKnowledge& kappa) const;
@@ -80,6 +89,10 @@ public:
 private:
   /** Distance of the robot to region (0 inside) plus the push still needed from there, at poses. */
   double pushCost(const std::vector<Pose2D>& poses, size_t region) const;
+  /** Distance of the robot to the step's region (0 inside) plus the push still needed for the step. */
+  double stepCost(const std::vector<Pose2D>& poses, const PlannedPush& step) const;
+  /** Distance of the robot to the world box of region at poses (0 inside). */
+  double robotToRegion(const std::vector<Pose2D>& poses, size_t region) const;
   /**
    * Where the robot should head for (target_x, target_y): the target itself when the straight way misses the
    * footprint of body, else the corner of that footprint inflated by robot_clearance_ that the robot sees

@@ -75,6 +75,17 @@ struct GoalInfeasibility
   std::string explanation;  ///< in words
 };
 
+/** \brief One step of clearing_plan/2: push object from element along (dx, dy) by at least distance. */
+struct ClearingStep
+{
+  std::string object, element;
+  double dx{0.0}, dy{0.0}, distance{0.0};
+  std::string purpose;      ///< in words: "to clear the goal", "to clear car_front of 'car'", ...
+  bool target_is_goal{false};  ///< the step frees the goal; otherwise object must leave target
+  PlanarBox target;         ///< world box the object must leave (when not the goal)
+  double cost{0.0};         ///< approach + push, m
+};
+
 /** \brief Facts of the task: the robot, the goal region's radius and the robot's limits. */
 struct TaskKnowledge
 {
@@ -118,6 +129,8 @@ public:
   virtual std::vector<EffectiveClass> effectiveClasses() = 0;
   /** \brief All answers of goal_infeasible(O, R) at the current world: empty unless the goal provably cannot be freed. */
   virtual std::vector<GoalInfeasibility> goalInfeasibility() = 0;
+  /** \brief The steps of clearing_plan/2 at the current world, in order (empty when there is none). */
+  virtual std::vector<ClearingStep> clearingPlan() = 0;
 };
 
 }  // namespace ontological_planner::core

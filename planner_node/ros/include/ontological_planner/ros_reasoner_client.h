@@ -35,6 +35,7 @@ public:
   core::TaskKnowledge taskKnowledge() override;
   std::vector<core::EffectiveClass> effectiveClasses() override;
   std::vector<core::GoalInfeasibility> goalInfeasibility() override;
+  std::vector<core::ClearingStep> clearingPlan() override;
 
   /**
    * \brief Whether the reasoner node still accepts connections (asks the master, then connects to one of

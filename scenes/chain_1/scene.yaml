@@ -1,0 +1,16 @@
+# A cart parked across the car's front region, an anchored pillar ahead of the car: pushed from the rear, the car would hit the pillar; the cart must be moved out of the front region first.
+# Written by scripts/make_scenes; geometry and inertia are in ../models.
+name: chain_1
+ontology: chain_1.owl
+bounds: {x: [-3.5, 3.5], y: [-2.5, 2.5]}
+physics: {friction: 0.5, gravity: 9.81, step: 0.01, cfm: 1.0e-5, erp: 0.2}
+goal: [1.2, 0.6]
+bodies:
+  - {name: robot, urdf: ../models/robot.urdf, pose: [-2.2, -1.2, 0.0]}
+  - {name: car, urdf: ../models/car.urdf, pose: [1.2, 0.6, 0.0]}
+  - {name: cart_1, urdf: ../models/car.urdf, pose: [1.95, 0.6, 1.5707963267948966]}
+  - {name: pillar_1, urdf: ../models/pillar.urdf, pose: [2.45, 0.6, 0.0]}
+  - {name: wall_north, urdf: ../models/wall_long.urdf, pose: [0.0, 2.1, 0.0]}
+  - {name: wall_south, urdf: ../models/wall_long.urdf, pose: [0.0, -2.1, 0.0]}
+  - {name: wall_east, urdf: ../models/wall_short.urdf, pose: [3.1, 0.0, 0.0]}
+  - {name: wall_west, urdf: ../models/wall_short.urdf, pose: [-3.1, 0.0, 0.0]}
