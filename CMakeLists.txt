@@ -22,7 +22,7 @@ catkin_python_setup()
 
 add_message_files(DIRECTORY msg FILES
   BodyFacts.msg ManipulationRegion.msg ObjectAction.msg ObjectClass.msg RegionValidity.msg PlanBody.msg PlanRegion.msg
-  ObjectEffectiveClass.msg GoalInfeasibility.msg ClearingStep.msg)
+  ObjectEffectiveClass.msg GoalInfeasibility.msg ClearingStep.msg ManipulationStep.msg)
 add_service_files(DIRECTORY srv FILES
   PrologQuery.srv PrologNextSolution.srv PrologFinish.srv
   ObjectClassification.srv ActionType.srv DetermineGoalRegion.srv ValidRegion.srv
@@ -71,6 +71,7 @@ add_library(op_core
   planner_node/core/src/knowledge_propagator.cpp
   planner_node/core/src/planning_setup.cpp
   planner_node/core/src/push_guidance.cpp
+  planner_node/core/src/plan_explanation.cpp
   planner_node/core/src/knowledge_goal.cpp
   planner_node/core/src/knowledge_control_sampler.cpp
   planner_node/core/src/motion_planner.cpp)

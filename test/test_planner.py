@@ -99,6 +99,27 @@ class PlannerNode(unittest.TestCase):
         # the planner's own scene is not infeasible: it plans as before
         self.assertFalse(self.request("KPIECE1", 1).infeasible)
 
+    def test_a_chain_is_cleared_in_order_and_every_push_explained(self):
+        chain = rospkg.RosPack().get_path("ontological_planner") + "/scenes/chain_1/scene.yaml"
+        response = self.request("KPIECE1", 1, scene=chain)
+        self.assertTrue(response.success, response.message)
+        pushes = [s for s in response.steps if s.displacement > 0.3]
+        bodies = [s.body for s in pushes]
+        self.assertIn("cart_1", bodies)
+        self.assertIn("car", bodies)
+        self.assertLess(bodies.index("cart_1"), bodies.index("car"), "the cart must leave the car's region first")
+        cart = pushes[bodies.index("cart_1")]
+        self.assertTrue(cart.element.startswith("cart_1_"), cart)
+        self.assertIn("push 'cart_1' from %s" % cart.element, cart.reason)
+        self.assertIn("to clear car_front of 'car'", cart.reason)
+        car = pushes[bodies.index("car")]
+        self.assertEqual(car.element, "car_front")
+        self.assertTrue(car.reason.startswith("valid_region(car, car_front, true)"), car.reason)
+        for step in response.steps:
+            self.assertLessEqual(step.t_start, step.t_end)
+        baseline = self.request("KPIECE1", 1, scene=chain, knowledge=False)
+        self.assertTrue(all(s.reason == "no knowledge" for s in baseline.steps), baseline.steps)
+
     def test_parameters_are_read_at_each_request_and_a_request_overrides_them(self):
         before = self.request("RRT", 4, return_tree=True)
         rospy.set_param("/planner/heading_bias", 0.1)

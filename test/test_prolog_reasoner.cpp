@@ -179,3 +179,15 @@ TEST_F(PrologReasonerTest, AClearingPlanThreeBodiesDeep)
   EXPECT_FALSE(steps[0].target_is_goal);
   EXPECT_TRUE(r.goalInfeasibility().empty());
 }
+
+TEST_F(PrologReasonerTest, AClearingPlanFourBodiesDeep)
+{
+  // chain_3: chain_2 and a second crate where the robot must stand to push the first one away
+  const Scene chain = loadScene(kSource + "/scenes/chain_3/scene.yaml");
+  reasoner_->loadScene(chain.owl_file);
+  reasoner_->updateWorld(chain.initialWorldFacts());
+  std::vector<std::string> bodies;
+  for (const auto& step : reasoner_->clearingPlan())
+    bodies.push_back(step.object);
+  EXPECT_EQ(bodies, (std::vector<std::string>{"crate_2", "crate_1", "cart_1", "car"}));
+}

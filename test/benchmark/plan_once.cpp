@@ -25,6 +25,20 @@ std::string jsonString(const std::string& text)
   }
   return out + "\"";
 }
+std::string stepsJson(const PlanResult& result)
+{
+  std::string out;
+  for (const auto& s : result.steps)
+  {
+    char numbers[160];
+    std::snprintf(numbers, sizeof numbers, "\"t_start\": %.3f, \"t_end\": %.3f, \"displacement\": %.3f", s.t_start,
+                  s.t_end, s.displacement);
+    out += std::string(out.empty() ? "" : ", ") + "{\"body\": " + jsonString(s.body) +
+           ", \"element\": " + jsonString(s.element) + ", \"action\": " + jsonString(s.action) + ", " + numbers +
+           ", \"reason\": " + jsonString(s.reason) + "}";
+  }
+  return out;
+}
 }  // namespace
 
 int main(int argc, char** argv)
@@ -62,11 +76,11 @@ int main(int argc, char** argv)
     std::printf(
         "{\"scene\": %s, \"planner\": %s, \"mode\": %s, \"seed\": %u, \"time\": %.6f, \"solved\": %s, "
         "\"exact\": %s, \"infeasible\": %s, \"approximate\": %s, \"solution_difference\": %.6f, \"solution_length\": %.6f, "
-        "\"graph_states\": %u, \"reasoner_queries\": %zu, \"cache_hits\": %zu, \"message\": %s}\n",
+        "\"graph_states\": %u, \"reasoner_queries\": %zu, \"cache_hits\": %zu, \"message\": %s, \"steps\": [%s]}\n",
         jsonString(scene.name).c_str(), jsonString(request.planner).c_str(), jsonString(mode).c_str(), request.seed,
         r.planning_time, r.success ? "true" : "false", r.exact ? "true" : "false", r.infeasible ? "true" : "false",
         !r.exact && r.solution_length > 0 ? "true" : "false", r.solution_difference, r.solution_length, r.tree_states,
-        r.knowledge.reasoner_queries, r.knowledge.cache_hits, jsonString(r.message).c_str());
+        r.knowledge.reasoner_queries, r.knowledge.cache_hits, jsonString(r.message).c_str(), stepsJson(r).c_str());
   }
   catch (const std::exception& e)
   {

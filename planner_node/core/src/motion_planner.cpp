@@ -1,4 +1,5 @@
 #include "ontological_planner/motion_planner.h"
+#include "ontological_planner/plan_explanation.h"
 
 #include "ontological_planner/knowledge_control_sampler.h"
 
@@ -165,6 +166,8 @@ PlanResult MotionPlanner::plan(const PlanRequest& request)
     }
     const std::string problem = resimulate(request, setup.knowledge(), setup.simpleSetup().getSolutionPath(), result);
     result.success = problem.empty();
+    if (result.success)
+      result.steps = explainSteps(scene_, setup.knowledge(), result, request.use_knowledge);
     result.message = result.success ? "solved" : "solution rejected on re-simulation: " + problem;
   }
   catch (const std::exception& e)

@@ -98,6 +98,15 @@ bool PushGuidance::stepAchieved(const std::vector<Pose2D>& poses, const PlannedP
 
 const PlannedPush* PushGuidance::plannedStep(const std::vector<Pose2D>& poses, const InstantiatedKnowledge& kappa) const
 {
+  return stepToFollow(poses, kappa, ruleSevenPush(poses, kappa));
+}
+
+const PlannedPush* PushGuidance::stepToFollow(const std::vector<Pose2D>& poses, const InstantiatedKnowledge& kappa,
+                                              const std::optional<PushChoice>& direct) const
+{
+  // one occupier that an unobstructed push of rule 7 clears: the plan has nothing to add
+  if (kappa.clearing_plan.empty() || (kappa.goal_occupants.size() < 2 && direct && direct->cost < obstruction_penalty_))
+    return nullptr;
   for (const auto& step : kappa.clearing_plan)
     if (!stepAchieved(poses, step))
       return &step;
@@ -125,8 +134,15 @@ double PushGuidance::stepCost(const std::vector<Pose2D>& poses, const PlannedPus
 std::optional<PushGuidance::PushChoice> PushGuidance::choosePush(const std::vector<Pose2D>& poses,
                                                                  const InstantiatedKnowledge& kappa) const
 {
-  if (const PlannedPush* step = plannedStep(poses, kappa))
+  const auto direct = ruleSevenPush(poses, kappa);
+  if (const PlannedPush* step = stepToFollow(poses, kappa, direct))
     return PushChoice{step->region, stepCost(poses, *step) + step->later_cost};
+  return direct;
+}
+
+std::optional<PushGuidance::PushChoice> PushGuidance::ruleSevenPush(const std::vector<Pose2D>& poses,
+                                                                    const InstantiatedKnowledge& kappa) const
+{
   std::optional<PushChoice> best;
   for (const size_t r : biasRegions(knowledge_, kappa))
   {
@@ -139,12 +155,12 @@ std::optional<PushGuidance::PushChoice> PushGuidance::choosePush(const std::vect
 
 double PushGuidance::goalDistance(const std::vector<Pose2D>& poses, const InstantiatedKnowledge& kappa) const
 {
-  if (const PlannedPush* step = plannedStep(poses, kappa))
+  const auto choice = ruleSevenPush(poses, kappa);
+  if (const PlannedPush* step = stepToFollow(poses, kappa, choice))
     return stepCost(poses, *step) + step->later_cost;
   const auto occupant = constrainedGoalOccupant(knowledge_, kappa);
   if (!occupant)
     return robotDistanceToGoal(poses);
-  const auto choice = choosePush(poses, kappa);
   if (!choice)
     return std::max(0.0, goalPenetration(poses, *occupant)) + robotDistanceToGoal(poses);
   return choice->cost;

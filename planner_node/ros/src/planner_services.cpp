@@ -561,6 +561,18 @@ void PlannerServices::fillResponse(const core::Scene& s, const core::PlanResult&
     m.valid = r.valid;
     res.regions.push_back(m);
   }
+  for (const auto& s : result.steps)
+  {
+    ManipulationStep m;
+    m.body = s.body;
+    m.element = s.element;
+    m.action = s.action;
+    m.t_start = s.t_start;
+    m.t_end = s.t_end;
+    m.displacement = s.displacement;
+    m.reason = s.reason;
+    res.steps.push_back(m);
+  }
   if (return_tree)
     for (const auto& [from, to] : result.tree)
     {

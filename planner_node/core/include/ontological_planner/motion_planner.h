@@ -64,6 +64,17 @@ struct StartRegion
   bool valid{false};  ///< valid_region/3 of the start
 };
 
+/** \brief A manipulation the re-simulated solution made: a body that moved, from where, why it could. */
+struct ExplainedStep
+{
+  std::string body;
+  std::string element;         ///< the region of body the robot was in when the body started to move ("" if none)
+  std::string action{"push"};
+  double t_start{0.0}, t_end{0.0};  ///< s
+  double displacement{0.0};    ///< m, between the body's poses at t_start and t_end
+  std::string reason;          ///< the knowledge that allowed it, or "no knowledge" in the baseline
+};
+
 /** \brief The outcome of Algorithm 1, with the re-simulated solution. */
 struct PlanResult
 {
@@ -87,6 +98,7 @@ struct PlanResult
   /// in the baseline, which has no kappa, the start's
   std::vector<std::vector<bool>> region_validity;
   std::vector<std::string> manipulation_steps;  ///< per trajectory sample: what the guidance leads to there
+  std::vector<ExplainedStep> steps;  ///< the manipulations of the re-simulated solution, in the order they began
 };
 
 /** \brief True when body ends the trajectory elsewhere than it began it (by more than a millimetre or milliradian). */

@@ -60,7 +60,10 @@ public:
    * none when no constrained body occupies the goal or it has no valid region.
    */
   std::optional<PushChoice> choosePush(const std::vector<Pose2D>& poses, const InstantiatedKnowledge& kappa) const;
-  /** \brief The first step of kappa's clearing plan not achieved at poses; none without a plan or once all are. */
+  /**
+   * \brief The first step of kappa's clearing plan not achieved at poses; none without a plan, once all are,
+   * or while a single occupier has an unobstructed push of rule 7 (the plan has nothing to add then).
+   */
   const PlannedPush* plannedStep(const std::vector<Pose2D>& poses, const InstantiatedKnowledge& kappa) const;
   /** \brief True when the body of step has left what it must clear (the goal region, or its target box). */
   bool stepAchieved(const std::vector<Pose2D>& poses, const PlannedPush& step) const;
@@ -87,6 +90,11 @@ public:
   static constexpr double kPushClearance = 0.05;
 
 private:
+  /** Rule 7 alone: the cheapest of kappa's bias regions (obstructed pushes penalised). */
+  std::optional<PushChoice> ruleSevenPush(const std::vector<Pose2D>& poses, const InstantiatedKnowledge& kappa) const;
+  /** plannedStep, given rule 7's choice at the same poses. */
+  const PlannedPush* stepToFollow(const std::vector<Pose2D>& poses, const InstantiatedKnowledge& kappa,
+                                  const std::optional<PushChoice>& direct) const;
   /** Distance of the robot to region (0 inside) plus the push still needed from there, at poses. */
   double pushCost(const std::vector<Pose2D>& poses, size_t region) const;
   /** Distance of the robot to the step's region (0 inside) plus the push still needed for the step. */
