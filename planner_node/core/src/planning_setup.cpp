@@ -1,4 +1,5 @@
 #include "ontological_planner/planning_setup.h"
+#include "ontological_planner/push_guidance.h"
 
 #include "ontological_planner/knowledge_rules.h"
 
@@ -18,16 +19,27 @@ PlanningSetup::PlanningSetup(const Scene& scene, Reasoner& reasoner, const Plann
   : scene_(scene), knowledge_(knowledge)
 {
   physics_ = std::make_unique<PhysicsWorld>(scene, knowledge_);
-  std::optional<size_t> body_to_push;
+  std::vector<WorldStateSpace::PushedBody> pushed;  // what the projection counts: the pushes knowledge leads to
   if (options.use_knowledge)
   {
     instantiator_ = std::make_unique<KnowledgeInstantiator>(reasoner, scene, knowledge_, options.knowledge_mode);
     std::vector<Pose2D> poses;
     physics_->poses(physics_->initialState().data(), poses);
-    body_to_push = constrainedGoalOccupant(knowledge_, *instantiator_->instantiate(poses));
+    const auto kappa = instantiator_->instantiate(poses);
+    if (PushGuidance(scene, knowledge_).plannedStep(poses, *kappa))  // the clearing plan's bodies, each its way
+    {
+      for (const auto& step : kappa->clearing_plan)
+      {
+        const RegionModel& region = knowledge_.regions[step.region];
+        const double push = poses[region.body].yaw + region.local.yaw + M_PI;
+        pushed.push_back({region.body, poses[region.body], std::cos(push), std::sin(push)});
+      }
+    }
+    else if (const auto occupant = constrainedGoalOccupant(knowledge_, *kappa))  // the occupier, along its heading
+      pushed.push_back({*occupant, poses[*occupant], std::cos(poses[*occupant].yaw), std::sin(poses[*occupant].yaw)});
   }
   space_ = std::make_shared<WorldStateSpace>(*physics_, scene, knowledge_.task.max_speed, options.parameters.projection_cell,
-                                             body_to_push);
+                                             pushed);
   auto controls = std::make_shared<ompl::control::RealVectorControlSpace>(space_, 2);
   ompl::base::RealVectorBounds bounds(2);
   bounds.setLow(-knowledge_.task.max_speed);

@@ -29,21 +29,21 @@ private:
 };
 
 /**
- * Projection on the robot's planar position and on how far a body to be pushed has moved along its initial
- * heading, so that a robot at the same place before and after a push falls in different cells.
+ * Projection on the robot's planar position and on how far the bodies to be pushed have moved, together,
+ * along their push directions, so that a robot at the same place before and after a push falls in
+ * different cells.
  */
 class RobotAndPushProjection : public ompl::base::ProjectionEvaluator
 {
 public:
-  RobotAndPushProjection(const ompl::base::StateSpace* space, unsigned int robot_x, unsigned int body_x,
-                         const Pose2D& body_start, double cell)
-    : ompl::base::ProjectionEvaluator(space)
-    , robot_x_(robot_x)
-    , body_x_(body_x)
-    , start_(body_start)
-    , cos_(std::cos(body_start.yaw))
-    , sin_(std::sin(body_start.yaw))
-    , cell_(cell)
+  struct Pushed
+  {
+    unsigned int x;
+    WorldStateSpace::PushedBody body;
+  };
+  RobotAndPushProjection(const ompl::base::StateSpace* space, unsigned int robot_x, std::vector<Pushed> pushed,
+                         double cell)
+    : ompl::base::ProjectionEvaluator(space), robot_x_(robot_x), pushed_(std::move(pushed)), cell_(cell)
   {
   }
   unsigned int getDimension() const override { return 3; }
@@ -53,13 +53,15 @@ public:
     const double* v = state->as<ompl::base::RealVectorStateSpace::StateType>()->values;
     projection[0] = v[robot_x_];
     projection[1] = v[robot_x_ + 1];
-    projection[2] = (v[body_x_] - start_.x) * cos_ + (v[body_x_ + 1] - start_.y) * sin_;
+    double moved = 0.0;
+    for (const auto& p : pushed_)
+      moved += (v[p.x] - p.body.start.x) * p.body.ux + (v[p.x + 1] - p.body.start.y) * p.body.uy;
+    projection[2] = moved;
   }
 
 private:
-  unsigned int robot_x_, body_x_;
-  Pose2D start_;
-  double cos_, sin_;
+  unsigned int robot_x_;
+  std::vector<Pushed> pushed_;
   double cell_;
 };
 /** Uniform samples of the real-vector bounds with the forbidden-contact flag clear. */
@@ -95,19 +97,15 @@ private:
 }  // namespace
 
 WorldStateSpace::WorldStateSpace(const PhysicsWorld& physics, const Scene& scene, double max_speed,
-                                 double projection_cell, std::optional<size_t> body_to_push)
+                                 double projection_cell, std::vector<PushedBody> pushed)
   : ompl::base::RealVectorStateSpace(static_cast<unsigned int>(physics.stateDimension() + 1))
   , physics_(physics)
   , flag_(static_cast<unsigned int>(physics.stateDimension()))
   , projection_cell_(projection_cell)
 {
-  if (body_to_push && physics.stateOffset(*body_to_push) >= 0)
-  {
-    body_to_push_ = body_to_push;
-    std::vector<Pose2D> poses;
-    physics.poses(physics.initialState().data(), poses);
-    body_to_push_start_ = poses[*body_to_push];
-  }
+  for (const auto& p : pushed)
+    if (physics.stateOffset(p.body) >= 0)
+      pushed_.push_back(p);
   setName("World" + getName());
   ompl::base::RealVectorBounds bounds(getDimension());
   const double v_max = std::max(10.0, 5 * max_speed);
@@ -174,10 +172,13 @@ ompl::base::StateSamplerPtr WorldStateSpace::allocDefaultStateSampler() const
 void WorldStateSpace::registerProjections()
 {
   const auto x = static_cast<unsigned int>(physics_.stateOffset(physics_.robot()));
-  if (body_to_push_)
-    registerDefaultProjection(std::make_shared<RobotAndPushProjection>(
-        this, x, static_cast<unsigned int>(physics_.stateOffset(*body_to_push_)), body_to_push_start_,
-        projection_cell_));
+  if (!pushed_.empty())
+  {
+    std::vector<RobotAndPushProjection::Pushed> pushed;
+    for (const auto& p : pushed_)
+      pushed.push_back({static_cast<unsigned int>(physics_.stateOffset(p.body)), p});
+    registerDefaultProjection(std::make_shared<RobotAndPushProjection>(this, x, pushed, projection_cell_));
+  }
   else
     registerDefaultProjection(std::make_shared<RobotPositionProjection>(this, x, projection_cell_));
 }

@@ -27,14 +27,23 @@ inline double* stateValues(ompl::base::State* state)
  *
  * Distance counts only planar positions (robot and movable bodies), and so does the maximum extent. Samples
  * (the targets RRT, SST and EST grow towards) have the flag clear: a target is not the result of a contact.
- * The default projection (KPIECE1, PDST, EST) is the robot's (x, y), plus, when a body to push is given (knowledge names the constrained body on the
- * goal), that body's displacement along its initial heading.
+ * The default projection (KPIECE1, PDST, EST) is the robot's (x, y), plus, when bodies to push are given
+ * (knowledge names them: the constrained body on the goal, or the bodies of a clearing plan), how far they
+ * have moved, together, along their push directions.
  */
 class WorldStateSpace : public ompl::base::RealVectorStateSpace
 {
 public:
+  /** \brief A body whose displacement from start along (ux, uy) the projection counts. */
+  struct PushedBody
+  {
+    size_t body;
+    Pose2D start;
+    double ux, uy;
+  };
+
   WorldStateSpace(const PhysicsWorld& physics, const Scene& scene, double max_speed, double projection_cell,
-                  std::optional<size_t> body_to_push = std::nullopt);
+                  std::vector<PushedBody> pushed = {});
 
   double distance(const ompl::base::State* a, const ompl::base::State* b) const override;
   double getMaximumExtent() const override;
@@ -50,8 +59,7 @@ private:
   const PhysicsWorld& physics_;
   unsigned int flag_;
   double projection_cell_;
-  std::optional<size_t> body_to_push_;
-  Pose2D body_to_push_start_;
+  std::vector<PushedBody> pushed_;  ///< the dynamic ones among those given
   std::vector<unsigned int> planar_;  ///< x indices of the dynamic bodies
 };
 
