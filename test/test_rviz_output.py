@@ -146,6 +146,12 @@ class RvizOutput(unittest.TestCase):
         steps = [by_ns(a, "manipulation_step")[0].text for a in self.scene.since(self.plan_start)]
         self.assertTrue(steps[0].startswith("push 'car' from car_"), steps[0])
         self.assertEqual(steps[-1], "reach the goal")
+        # while the car moves, the explained step of the response, with its reason
+        explained = [s for s in steps if s.startswith("step ")]
+        self.assertTrue(explained, steps)
+        car_steps = [i for i, s in enumerate(self.response.steps, 1) if s.body == "car" and s.element]
+        self.assertTrue(any(s.startswith("step %d/%d: push 'car' from car_" % (car_steps[0], len(self.response.steps)))
+                            and "valid_region(car, car_" in s for s in explained), explained)
 
     def test_every_moved_body_has_a_path(self):
         markers = self.plan_markers.messages[-1][1]

@@ -41,6 +41,20 @@ const std_msgs::ColorRGBA kAnchored = color(0.5f, 0.5f, 0.5f, 1.0f), kMovable = 
                           kLabel = color(1.0f, 1.0f, 1.0f, 1.0f), kTree = color(0.3f, 0.3f, 0.3f, 0.8f);
 constexpr double kLabelHeight = 0.12, kStepHeight = 0.18;
 
+/** What the replay says at sample: the explained manipulation under way, else where the guidance leads. */
+std::string stepText(const core::PlanResult& plan, size_t sample)
+{
+  const double t = plan.times[sample];
+  for (size_t s = 0; s < plan.steps.size(); ++s)
+  {
+    const auto& step = plan.steps[s];
+    if (step.t_start <= t && t < step.t_end)
+      return "step " + std::to_string(s + 1) + "/" + std::to_string(plan.steps.size()) + ": " + step.action + " '" +
+             step.body + "'" + (step.element.empty() ? "" : " from " + step.element) + " - " + step.reason;
+  }
+  return plan.manipulation_steps[sample];
+}
+
 std::vector<core::Pose2D> startPoses(const core::Scene& scene)
 {
   std::vector<core::Pose2D> poses;
@@ -235,7 +249,7 @@ void PlanVisualization::replayStep(const ros::TimerEvent&)
   const auto& poses = replay_.trajectory[i];
   publishFrames(*replay_scene_, poses, false);
   scene_markers_pub_.publish(
-      sceneMarkers(*replay_scene_, replay_, poses, replay_.region_validity[i], replay_.manipulation_steps[i]));
+      sceneMarkers(*replay_scene_, replay_, poses, replay_.region_validity[i], stepText(replay_, i)));
 }
 
 }  // namespace ontological_planner

@@ -19,7 +19,9 @@ namespace ontological_planner
  *
  *  - ~scene_markers: the world as it stands: each body (anchored grey, movable blue) with its name, the goal
  *    region, each manipulation region at its owner's pose, green while valid and red while not, with its
- *    name, and the manipulation step in words. Drawn as soon as a scene is loaded, then at every replay step.
+ *    name, and the manipulation step in words (during the replay: the explained step under way, "step 2/3:
+ *    push 'car' from car_front - valid_region(...)", else where the guidance leads). Drawn as soon as a scene
+ *    is loaded, then at every replay step.
  *  - ~plan_markers: the last plan's tree and the path of the robot and of every body it moved.
  *  - TF: a frame per body under the fixed frame; anchored bodies once on /tf_static, movable ones on /tf at
  *    load and at every replay step. Frame names carry the node's namespace (robot1/map, robot1/car) so that
