@@ -191,3 +191,11 @@ TEST_F(PrologReasonerTest, AClearingPlanFourBodiesDeep)
     bodies.push_back(step.object);
   EXPECT_EQ(bodies, (std::vector<std::string>{"crate_2", "crate_1", "cart_1", "car"}));
 }
+
+TEST_F(PrologReasonerTest, ReloadingTheSameSceneKeepsItsWorldAnotherClearsIt)
+{
+  reasoner_->loadScene(kSource + "/scenes/paper_room/paper_room.owl");  // as every plan does, before its world
+  EXPECT_EQ(reasoner_->goalOccupants(), std::vector<std::string>{"car"});
+  reasoner_->loadScene(kSource + "/scenes/corridor/corridor.owl");
+  EXPECT_THROW(reasoner_->goalOccupants(), ReasonerError);
+}

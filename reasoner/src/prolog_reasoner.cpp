@@ -84,8 +84,12 @@ PrologReasoner::PrologReasoner(const std::string& module_dir, const std::vector<
 
 void PrologReasoner::loadScene(const std::string& owl_file)
 {
+  const std::string before = sceneName();
   engine_.solutions("ontology", "load_scene", {PrologArg::atom(owl_file)});
-  engine_.solutions("world_state", "clear_world", {});
+  // another scene's world means nothing in this one; the same scene's stays, so that other clients never
+  // find the world gone between a client's ~load_scene and its ~update_world
+  if (sceneName() != before)
+    engine_.solutions("world_state", "clear_world", {});
 }
 
 void PrologReasoner::updateWorld(const WorldFacts& world)

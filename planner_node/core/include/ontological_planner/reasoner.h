@@ -107,7 +107,10 @@ class Reasoner
 public:
   virtual ~Reasoner() = default;
 
-  /** \brief Loads a scene's OWL individuals, replacing the previous scene. */
+  /**
+   * \brief Loads a scene's OWL individuals, replacing the previous scene; the world facts are cleared when it
+   * is another scene than the one loaded, and kept (until the next updateWorld) when it is the same.
+   */
   virtual void loadScene(const std::string& owl_file) = 0;
   /** \brief Replaces the instantiated world facts. */
   virtual void updateWorld(const WorldFacts& world) = 0;
