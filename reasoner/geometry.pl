@@ -2,7 +2,8 @@
           [ box_to_world/3,              % +Pose, +LocalBox, -WorldBox
             boxes_overlap/2,             % +BoxA, +BoxB
             box_circle_overlap/4,        % +Box, +Cx, +Cy, +Radius
-            point_in_box/3               % +X, +Y, +Box
+            point_in_box/3,              % +X, +Y, +Box
+            projection/5                 % +Box, +Ux, +Uy, -Min, -Max
           ]).
 :- set_prolog_flag(optimise, true).
 
@@ -51,6 +52,10 @@ overlap_on_axis(A, B, Angle) :-
     tolerance(Tol),
     MinA < MaxB - Tol,
     MinB < MaxA - Tol.
+
+%!  projection(+Box, +Ux, +Uy, -Min, -Max) is det.
+%
+%   The interval [Min, Max] Box covers along the unit vector (Ux, Uy).
 
 projection(box(Cx, Cy, Yaw, Hx, Hy), Ux, Uy, Min, Max) :-
     Centre is Cx*Ux + Cy*Uy,

@@ -321,16 +321,10 @@ needed_push(S, Body, Element, goal, _, _, Distance) :-
     Distance is Travel + Margin.
 needed_push(S, Body, _, box(Box), Dx, Dy, Distance) :-
     footprint(S, Body, Footprint),
-    projection_along(Footprint, Dx, Dy, MinB, _),
-    projection_along(Box, Dx, Dy, _, MaxBox),
+    projection(Footprint, Dx, Dy, MinB, _),
+    projection(Box, Dx, Dy, _, MaxBox),
     clearing_margin(Margin),
     Distance is MaxBox - MinB + Margin.
-
-projection_along(box(Cx, Cy, Yaw, Hx, Hy), Ux, Uy, Min, Max) :-
-    Centre is Cx*Ux + Cy*Uy,
-    Radius is Hx*abs(cos(Yaw)*Ux + sin(Yaw)*Uy) + Hy*abs(-sin(Yaw)*Ux + cos(Yaw)*Uy),
-    Min is Centre - Radius,
-    Max is Centre + Radius.
 
 %   push_geometry(+S, +Body, +Element, -Region, -Dx, -Dy): the manipulation
 %   region of Element in S (world) and the push direction (world, unit).

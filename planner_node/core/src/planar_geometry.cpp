@@ -6,10 +6,6 @@
 
 namespace ontological_planner::core
 {
-namespace
-{
-constexpr double kTolerance = 1e-9;
-
 void project(const PlanarBox& b, double ux, double uy, double& lo, double& hi)
 {
   const double centre = b.cx * ux + b.cy * uy;
@@ -18,6 +14,10 @@ void project(const PlanarBox& b, double ux, double uy, double& lo, double& hi)
   lo = centre - radius;
   hi = centre + radius;
 }
+
+namespace
+{
+constexpr double kTolerance = 1e-9;
 
 bool overlapOnAxis(const PlanarBox& a, const PlanarBox& b, double angle)
 {

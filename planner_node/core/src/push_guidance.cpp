@@ -121,13 +121,9 @@ double PushGuidance::stepCost(const std::vector<Pose2D>& poses, const PlannedPus
   const RegionModel& model = knowledge_.regions[step.region];
   const double push = poses[model.body].yaw + model.local.yaw + M_PI;
   const double ux = std::cos(push), uy = std::sin(push);
-  const auto extent = [&](const PlanarBox& b) {
-    return b.hx * std::abs(std::cos(b.yaw) * ux + std::sin(b.yaw) * uy) +
-           b.hy * std::abs(-std::sin(b.yaw) * ux + std::cos(b.yaw) * uy);
-  };
-  const PlanarBox footprint = toWorld(poses[model.body], footprints_[model.body]);
-  const double body_min = footprint.cx * ux + footprint.cy * uy - extent(footprint);
-  const double target_max = step.target.cx * ux + step.target.cy * uy + extent(step.target);
+  double body_min, body_max, target_min, target_max;
+  project(toWorld(poses[model.body], footprints_[model.body]), ux, uy, body_min, body_max);
+  project(step.target, ux, uy, target_min, target_max);
   return robotToRegion(poses, step.region) + std::max(0.0, target_max - body_min);
 }
 

@@ -6,8 +6,6 @@
 
 namespace ontological_planner
 {
-namespace
-{
 geometry_msgs::Quaternion yawQuaternion(double yaw)
 {
   geometry_msgs::Quaternion q;
@@ -16,6 +14,8 @@ geometry_msgs::Quaternion yawQuaternion(double yaw)
   return q;
 }
 
+namespace
+{
 geometry_msgs::Point point(double x, double y, double z = 0.0)
 {
   geometry_msgs::Point p;

@@ -18,14 +18,6 @@ namespace
 {
 const std::string kCancelledByTheClient = "cancelled by the client";
 
-geometry_msgs::Quaternion yawQuaternion(double yaw)
-{
-  geometry_msgs::Quaternion q;
-  q.w = std::cos(yaw / 2);
-  q.z = std::sin(yaw / 2);
-  return q;
-}
-
 geometry_msgs::Point point(const core::Pose2D& pose)
 {
   geometry_msgs::Point p;

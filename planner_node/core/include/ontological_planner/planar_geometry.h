@@ -35,6 +35,8 @@ bool boxesOverlap(const PlanarBox& a, const PlanarBox& b);
 /** \brief True when a box and the disc of radius r centred at (cx, cy) intersect. */
 bool boxCircleOverlap(const PlanarBox& box, double cx, double cy, double r);
 
+/** \brief The interval [lo, hi] the box covers along the unit vector (ux, uy). */
+void project(const PlanarBox& box, double ux, double uy, double& lo, double& hi);
 /** \brief True when (x, y) lies in the box (boundary included). */
 bool pointInBox(double x, double y, const PlanarBox& box);
 

@@ -3,6 +3,7 @@
 
 #include "ontological_planner/motion_planner.h"
 
+#include <geometry_msgs/Quaternion.h>
 #include <ros/ros.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
@@ -14,6 +15,9 @@
 
 namespace ontological_planner
 {
+/** \brief The orientation of a rotation by yaw about z. */
+geometry_msgs::Quaternion yawQuaternion(double yaw);
+
 /**
  * \brief What rviz shows of the planner (config/demo.rviz), all topics latched:
  *
