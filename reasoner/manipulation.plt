@@ -16,7 +16,7 @@ test(anchored_is_fixed, nondet) :-
 test(too_heavy_is_fixed) :-
     object_classification(safe_box, T, _), T == fixed,
     fixed_because(safe_box, Why), Why == too_heavy.
-test(enumerates_all_objects, Objs == [crate, pillar, safe_box, shelf, trolley]) :-
+test(enumerates_all_objects, Objs == [crate, pillar, safe_box, shelf, trolley, wagon]) :-
     findall(O, object_classification(O, _, _), Os), msort(Os, Objs).
 test(robot_is_not_an_object, error(existence_error(object, gripper_robot))) :-
     object_classification(gripper_robot, _, _).

@@ -8,7 +8,7 @@ test(individual_by_local_name) :-
     sub_atom(IRI, _, _, 0, '#crate').
 test(subclass_instances, Ns == [pillar]) :-
     findall(N, individual_of(N, 'FixedObject'), Ns).
-test(all_objects_through_subclasses, Ns == [crate, pillar, safe_box, shelf, trolley]) :-
+test(all_objects_through_subclasses, Ns == [crate, pillar, safe_box, shelf, trolley, wagon]) :-
     findall(N, individual_of(N, 'ObjectsType'), Ns0), msort(Ns0, Ns).
 test(numeric_value, V == 0.5) :-
     value(goal_area, regionRadius, V).

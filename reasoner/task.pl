@@ -66,7 +66,12 @@ effective(Obj, manipulatable, constrained, Class, Reason) :-
 %   (newtons), `no_action`, or stuck(Stops): Stops has, for every element
 %   the object may be pushed from, blocked(Element, Body) (the region lies
 %   in the fixed Body) or obstructed(Element, Body) (pushed from there, the
-%   object runs into the fixed Body before the goal is clear).
+%   object runs into the fixed Body before the goal is clear); a movable Body
+%   stops the push only as the end of a chain that ends in fixed bodies:
+%   blocked(Element, Body, Why) or obstructed(Element, Body, Why), where Why
+%   (no_action or stuck(Stops), recursively, up to max_clearing_depth/1
+%   bodies) proves that Body can never be pushed out of the region or the
+%   way.
 
 goal_infeasible(Obj, Reason) :-
     determine_goal_region(Obj),
@@ -83,11 +88,25 @@ cannot_leave_goal(Obj, Reason) :-
         fixed_detail(Obj, Why, Reason)
     ).
 cannot_leave_goal(Obj, Reason) :-
+    max_clearing_depth(Depth),
+    stuck(Obj, goal, Depth, [], Reason).
+
+%   stuck(+Obj, +Target, +Depth, +Chain, -Reason): the constraint-oriented
+%   Obj can never be pushed clear of Target (goal or box(WorldBox)): no part
+%   admits an action (Reason no_action) or every push is stopped (Reason
+%   stuck(Stops), one stop per element). Chain holds the bodies whose proof
+%   waits for this one: a body met again is no proof (mutual blockers), nor
+%   is a chain longer than Depth.
+
+stuck(Obj, Target, Depth, Chain, Reason) :-
+    Depth > 0,
+    \+ memberchk(Obj, Chain),
     object_classification(Obj, manipulatable, constrained),
     findall(E, action_type(Obj, E, push), Elements),
     (   Elements == []
     ->  Reason = no_action
-    ;   maplist(push_stopped(Obj), Elements, Stops),
+    ;   Inner is Depth - 1,
+        maplist(push_stopped(Obj, Target, Inner, [Obj|Chain]), Elements, Stops),
         Reason = stuck(Stops)
     ).
 
@@ -106,17 +125,44 @@ goal_region_inside(Obj) :-
     Hx > R, Hy > R,
     point_in_box(Gx, Gy, box(X, Y, Yaw, Hx - R, Hy - R)).
 
-%   push_stopped(+Obj, +Element, -Stop): the push from Element is stopped
-%   by a fixed body, the first found; fails when it is not.
+%   push_stopped(+Obj, +Target, +Depth, +Chain, +Element, -Stop): the push
+%   of Obj from Element is stopped before Obj is clear of Target: Stop is
+%   blocked(Element, Body) (the region lies in the fixed Body) or
+%   obstructed(Element, Body) (Obj, swept along the push as far as Target
+%   needs, runs into the fixed Body), or blocked/obstructed(Element, Body,
+%   Why) when Body is movable but stuck/5 proves it can never get out of the
+%   region or the way (Why its reason). Fixed bodies are named first; fails
+%   when nothing stops the push.
 
-push_stopped(Obj, Element, blocked(Element, Body)) :-
-    manipulation_region(Obj, Element, _, Region),
-    fixed_body_overlapping(Obj, Region, Body),
+push_stopped(Obj, Target, Depth, Chain, Element, Stop) :-
+    S0 = s([], 0.0, 0.0),
+    once(push_geometry(S0, Obj, Element, Region, Dx, Dy)),
+    (   stopping_body(Obj, Region, Depth, Chain, Body, Why)
+    ->  stop_term(blocked, Element, Body, Why, Stop)
+    ;   needed_push(S0, Obj, Element, Target, Dx, Dy, 0.0, Distance),
+        footprint(S0, Obj, Footprint),
+        sweep(Footprint, Dx, Dy, Distance, Path),
+        stopping_body(Obj, Path, Depth, Chain, Body, Why)
+    ->  stop_term(obstructed, Element, Body, Why, Stop)
+    ).
+
+stopping_body(Obj, Box, _, _, Body, fixed) :-
+    fixed_body_overlapping(Obj, Box, Body),
     !.
-push_stopped(Obj, Element, obstructed(Element, Body)) :-
-    swept_footprint(Obj, Element, Swept),
-    fixed_body_overlapping(Obj, Swept, Body),
+stopping_body(Obj, Box, Depth, Chain, Body, Why) :-
+    task_knowledge(Robot, _, _, _),
+    world_body(Body, pose(X, Y, Yaw), size(Hx, Hy, _), _, _),
+    Body \== Obj,
+    Body \== Robot,
+    boxes_overlap(Box, box(X, Y, Yaw, Hx, Hy)),
+    stuck(Body, box(Box), Depth, Chain, Why),
     !.
+
+stop_term(Kind, Element, Body, fixed, Stop) :-
+    !,
+    Stop =.. [Kind, Element, Body].
+stop_term(Kind, Element, Body, Why, Stop) :-
+    Stop =.. [Kind, Element, Body, Why].
 
 fixed_body_overlapping(Obj, Box, Body) :-
     task_knowledge(Robot, _, _, _),
@@ -131,19 +177,6 @@ always_fixed(Body, _) :-
     individual_of(Body, 'ObjectsType'),
     fixed_because(Body, _),
     !.
-
-%   swept_footprint(+Obj, +Element, -WorldBox): the footprint of Obj swept
-%   along the push from Element (the inverse of the element's face normal)
-%   until it clears the goal region.
-
-swept_footprint(Obj, Element, World) :-
-    manipulation_region(Obj, Element, box(_, _, FaceYaw, _, _), _),
-    world_body(Obj, Pose, size(Hx, Hy, _), _, _),
-    Nx is -cos(FaceYaw), Ny is -sin(FaceYaw),
-    remaining_push(Pose, Hx, Hy, Nx, Ny, Travel),
-    Cx is Nx*Travel/2, Cy is Ny*Travel/2,
-    SHx is Hx + abs(Nx)*Travel/2, SHy is Hy + abs(Ny)*Travel/2,
-    box_to_world(Pose, box(Cx, Cy, 0.0, SHx, SHy), World).
 
 %   remaining_push(+Pose, +Hx, +Hy, +Nx, +Ny, -Travel): how far a body of
 %   half extents Hx, Hy at Pose must move along (Nx, Ny) (its own frame)
@@ -198,6 +231,17 @@ stop_text(blocked(Element, Body), Text) :-
     format(atom(Text), "~w blocked by '~w'", [Element, Body]).
 stop_text(obstructed(Element, Body), Text) :-
     format(atom(Text), "pushed from ~w it runs into '~w'", [Element, Body]).
+stop_text(blocked(Element, Body, Why), Text) :-
+    why_stuck_text(Why, WhyText),
+    format(atom(Text), "~w blocked by '~w' (movable, but ~w)", [Element, Body, WhyText]).
+stop_text(obstructed(Element, Body, Why), Text) :-
+    why_stuck_text(Why, WhyText),
+    format(atom(Text), "pushed from ~w it runs into '~w' (movable, but ~w)", [Element, Body, WhyText]).
+
+why_stuck_text(no_action, "no part of it admits an action").
+why_stuck_text(stuck(Stops), Text) :-
+    maplist(stop_text, Stops, Parts),
+    atomic_list_concat(Parts, ', ', Text).
 
 %!  clearing_plan(-Steps, -Cost) is semidet.
 %
@@ -262,7 +306,8 @@ cleared(Body, Target, Purpose, Depth, Chain, S0, S, Steps, Cost) :-
     \+ memberchk(Body, Chain),
     action_type(Body, Element, push),
     push_geometry(S0, Body, Element, Region, Dx, Dy),
-    needed_push(S0, Body, Element, Target, Dx, Dy, Distance),
+    clearing_margin(Margin),
+    needed_push(S0, Body, Element, Target, Dx, Dy, Margin, Distance),
     Distance > 0,
     body_pose(S0, Body, pose(X, Y, Yaw)),
     X1 is X + Dx*Distance, Y1 is Y + Dy*Distance,
@@ -308,22 +353,20 @@ in_the_way(S, Box, Except, Blockers) :-
     forall(member(B-Anchored, Found), \+ always_fixed(B, Anchored)),
     pairs_keys(Found, Blockers).
 
-%   needed_push(+S, +Body, +Element, +Target, +Dx, +Dy, -Distance): how far
-%   Body must be pushed along (Dx, Dy) to clear Target.
+%   needed_push(+S, +Body, +Element, +Target, +Dx, +Dy, +Margin, -Distance):
+%   how far Body must be pushed along (Dx, Dy) to clear Target by Margin.
 
-needed_push(S, Body, Element, goal, _, _, Distance) :-
+needed_push(S, Body, Element, goal, _, _, Margin, Distance) :-
     manipulation_region(Body, Element, box(_, _, FaceYaw, _, _), _),
     body_pose(S, Body, Pose),
     world_body(Body, _, size(Hx, Hy, _), _, _),
     Nx is -cos(FaceYaw), Ny is -sin(FaceYaw),
     remaining_push(Pose, Hx, Hy, Nx, Ny, Travel),
-    clearing_margin(Margin),
     Distance is Travel + Margin.
-needed_push(S, Body, _, box(Box), Dx, Dy, Distance) :-
+needed_push(S, Body, _, box(Box), Dx, Dy, Margin, Distance) :-
     footprint(S, Body, Footprint),
     projection(Footprint, Dx, Dy, MinB, _),
     projection(Box, Dx, Dy, _, MaxBox),
-    clearing_margin(Margin),
     Distance is MaxBox - MinB + Margin.
 
 %   push_geometry(+S, +Body, +Element, -Region, -Dx, -Dy): the manipulation

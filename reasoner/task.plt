@@ -8,7 +8,7 @@
 :- begin_tests(effective_class, [setup(load_fixture), cleanup(set_fixture_world([]))]).
 
 test(classes_at_the_start, Classes == [crate-free-none, pillar-fixed-predefined, safe_box-fixed-too_heavy,
-                                       shelf-fixed-anchored, trolley-constrained-none]) :-
+                                       shelf-fixed-anchored, trolley-constrained-none, wagon-constrained-none]) :-
     set_fixture_world([]),
     findall(O-C-R, effective_class(O, C, R), Cs), msort(Cs, Classes).
 test(rule_5_a_constrained_body_without_a_valid_region_is_fixed, [C, R] == [fixed, no_valid_region]) :-
@@ -71,6 +71,28 @@ test(a_region_taken_by_a_movable_body_is_no_proof, fail) :-
     set_fixture_world([trolley-pose(0.0, 0.0, 0.0), crate-pose(0.0, 0.75, 0.0), pillar-pose(0.0, 1.2, 0.0)]),
     goal_infeasible(trolley, _).
 
+% the trolley on the goal: pushed down (from trolley_py) it runs into the shelf; pushed up (from trolley_ny) into
+% the wagon, which rolls along x and must travel 0.6 m to leave the trolley's way
+test(a_chain_that_ends_in_fixed_bodies,
+     R == stuck([obstructed(trolley_py, shelf),
+                 obstructed(trolley_ny, wagon, stuck([blocked(wagon_nx, safe_box), blocked(wagon_px, pillar)]))])) :-
+    % the wagon's regions lie in the pillar and the too heavy safe box
+    wagon_chain_world([pillar-pose(0.55, 1.1, 0.0), safe_box-pose(-0.65, 1.1, 0.0)]),
+    goal_infeasible(trolley, R0),
+    sorted_stops(R0, R).
+test(a_chain_whose_last_body_runs_into_a_fixed_one,
+     R == stuck([obstructed(trolley_py, shelf),
+                 obstructed(trolley_ny, wagon, stuck([blocked(wagon_px, pillar), obstructed(wagon_nx, pillar)]))])) :-
+    wagon_chain_world([pillar-pose(0.55, 1.1, 0.0), safe_box-pose(-2.0, 2.0, 0.0)]),
+    goal_infeasible(trolley, R0),
+    sorted_stops(R0, R).
+test(a_chain_whose_last_body_can_move_is_no_proof, fail) :-
+    wagon_chain_world([pillar-pose(2.0, 2.0, 0.0), safe_box-pose(-2.0, 2.0, 0.0)]),
+    goal_infeasible(_, _).
+test(a_chain_longer_than_the_depth_is_no_proof, fail) :-
+    wagon_chain_world([pillar-pose(0.55, 1.1, 0.0), safe_box-pose(-0.65, 1.1, 0.0)]),
+    task:stuck(trolley, goal, 1, [], _).
+
 :- end_tests(goal_infeasible).
 
 :- begin_tests(infeasibility_message, [setup(load_fixture)]).
@@ -79,6 +101,12 @@ test(too_heavy, T == "goal occupied by 'safe_box': fixed (too heavy: 490.5 N of 
     infeasibility_message(safe_box, fixed(too_heavy(490.5, 10.0)), T).
 test(stuck, T == "'trolley' cannot leave the goal: trolley_ny blocked by 'shelf', pushed from trolley_py it runs into 'pillar' (fixed)") :-
     infeasibility_message(trolley, stuck([blocked(trolley_ny, shelf), obstructed(trolley_py, pillar)]), T).
+test(chain, T == "'trolley' cannot leave the goal: pushed from trolley_ny it runs into 'wagon' (movable, but wagon_nx blocked by 'safe_box', wagon_px blocked by 'pillar'), pushed from trolley_py it runs into 'shelf' (fixed)") :-
+    infeasibility_message(trolley, stuck([obstructed(trolley_ny, wagon, stuck([blocked(wagon_nx, safe_box),
+                                                                              blocked(wagon_px, pillar)])),
+                                          obstructed(trolley_py, shelf)]), T).
+test(chain_ending_in_a_body_without_action, T == "'trolley' cannot leave the goal: trolley_ny blocked by 'shelf', trolley_py blocked by 'wagon' (movable, but no part of it admits an action) (fixed)") :-
+    infeasibility_message(trolley, stuck([blocked(trolley_ny, shelf), blocked(trolley_py, wagon, no_action)]), T).
 test(goal_inside, T == "the goal region lies inside 'pillar' (fixed)") :-
     infeasibility_message(pillar, goal_inside(pillar), T).
 test(anchored, T == "goal occupied by 'shelf': fixed (anchored)") :-
@@ -116,6 +144,14 @@ test(no_plan_when_infeasible, fail) :-
     set_fixture_world([crate-pose(1.5, -1.5, 0.0), trolley-pose(0.0, 0.0, 0.0), pillar-pose(0.0, 0.75, 0.0),
                        shelf-pose(0.0, -0.75, 0.0)]),
     clearing_plan(_, _).
+test(a_chain_that_ends_in_fixed_bodies_has_no_plan, fail) :-
+    wagon_chain_world([pillar-pose(0.55, 1.1, 0.0), safe_box-pose(-0.65, 1.1, 0.0)]),
+    clearing_plan(_, _).
+test(a_chain_whose_last_body_can_move_is_cleared_from_its_end,
+     Steps == [push(wagon, clear_path(trolley, trolley_ny)), push(trolley, free_goal)]) :-
+    wagon_chain_world([pillar-pose(2.0, 2.0, 0.0), safe_box-pose(-2.0, 2.0, 0.0)]),
+    clearing_plan(Plan, _),
+    findall(push(B, P), member(push(B, _, _, _, _, P, _, _), Plan), Steps).
 test(two_occupiers_are_both_freed, Bodies == [crate, trolley]) :-
     set_fixture_world([crate-pose(0.45, 0.0, 0.0), trolley-pose(-0.2, 0.0, 0.0)]),
     clearing_plan(Plan, _),
@@ -124,3 +160,19 @@ test(two_occupiers_are_both_freed, Bodies == [crate, trolley]) :-
 :- end_tests(clearing_plan).
 
 step_summary(push(Body, Element, _, _, _, _, _, _), push(Body, Element)).
+
+wagon_chain_world(Moves) :-
+    append([crate-pose(1.5, -1.5, 0.0), trolley-pose(0.0, 0.0, 0.0), shelf-pose(0.0, -1.2, 0.0),
+            wagon-pose(0.0, 1.1, 0.0)], Moves, All),
+    set_fixture_world(All).
+
+sorted_stops(stuck(Stops0), stuck(Stops)) :-
+    maplist(sorted_stop, Stops0, Stops1),
+    msort(Stops1, Stops).
+
+sorted_stop(Stop0, Stop) :-
+    Stop0 =.. [Kind, Element, Body, Why0],
+    !,
+    ( Why0 = stuck(_) -> sorted_stops(Why0, Why) ; Why = Why0 ),
+    Stop =.. [Kind, Element, Body, Why].
+sorted_stop(Stop, Stop).

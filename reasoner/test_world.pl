@@ -40,4 +40,5 @@ fixture_body(crate,         pose(0.0, 0.0, 0.0),   size(0.1, 0.1, 0.1), 1.0, fal
 fixture_body(trolley,       pose(2.0, 0.0, 0.0),   size(0.3, 0.5, 0.3), 1.5, false).
 fixture_body(pillar,        pose(0.0, 2.0, 0.0),   size(0.2, 0.2, 0.5), 5.0, false).
 fixture_body(safe_box,      pose(-2.0, 1.0, 0.0),  size(0.3, 0.3, 0.3), 100.0, false).
+fixture_body(wagon,         pose(3.0, -2.0, 0.0),  size(0.3, 0.2, 0.3), 1.0, false).
 fixture_body(shelf,         pose(2.0, 2.5, 0.0),   size(0.5, 0.2, 0.8), 20.0, true).

@@ -390,7 +390,10 @@ TEST(MotionPlanner, AnInfeasibleGoalIsAnsweredBeforeATreeGrows)
        {std::pair<std::string, std::string>{"too_heavy", "goal occupied by 'heavy_1': fixed (too heavy: 49.1 N of "
                                                           "friction > maxPushForce 30.0 N)"},
         {"boxed_in", "'car' cannot leave the goal: car_front blocked by 'pillar_1', car_rear blocked by 'pillar_2' "
-                     "(fixed)"}})
+                     "(fixed)"},
+        {"chain_boxed_in", "'car' cannot leave the goal: car_front blocked by 'cart_1' (movable, but cart_1_front "
+                           "blocked by 'pillar_2', cart_1_rear blocked by 'pillar_3'), pushed from car_rear it runs "
+                           "into 'pillar_1' (fixed)"}})
   {
     const Scene scene = loadScene(kSource + "/scenes/" + name + "/scene.yaml");
     MotionPlanner planner(scene, reasoner());

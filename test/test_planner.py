@@ -87,7 +87,9 @@ class PlannerNode(unittest.TestCase):
         scenes = rospkg.RosPack().get_path("ontological_planner") + "/scenes/"
         for scene, reason in (("too_heavy", "goal occupied by 'heavy_1': fixed (too heavy: 49.1 N of friction > "
                                             "maxPushForce 30.0 N)"),
-                              ("boxed_in", "'car' cannot leave the goal: car_front blocked by 'pillar_1'")):
+                              ("boxed_in", "'car' cannot leave the goal: car_front blocked by 'pillar_1'"),
+                              ("chain_boxed_in", "car_front blocked by 'cart_1' (movable, but cart_1_front blocked "
+                                                 "by 'pillar_2', cart_1_rear blocked by 'pillar_3')")):
             start = time.monotonic()
             response = self.request("KPIECE1", 1, scene=scenes + scene + "/scene.yaml")
             wall = time.monotonic() - start
