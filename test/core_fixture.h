@@ -39,19 +39,26 @@ inline size_t bodyIndex(const Scene& scene, const std::string& name)
 /** Propagates from a state holding the robot at (x, y), commanding (vx, vy) for duration seconds. */
 struct PushExperiment
 {
-  explicit PushExperiment(bool use_knowledge)
+  explicit PushExperiment(bool use_knowledge, const Scene& scene = paperRoom()) : scene(scene)
   {
     PlanningOptions options;
     options.use_knowledge = use_knowledge;
-    setup = std::make_unique<PlanningSetup>(paperRoom(), reasoner(), options);
+    setup = std::make_unique<PlanningSetup>(scene, reasoner(), options);
   }
 
+  /** Propagates the controls (vx, vy) for duration from the scene's start with the robot at (x, y). */
   ompl::base::ScopedState<> run(double x, double y, double vx, double vy, double duration)
   {
     auto start = setup->initialState();
     const auto robot = static_cast<unsigned int>(setup->stateSpace().positionIndex(setup->knowledge().robot));
     start[robot] = x;
     start[robot + 1] = y;
+    return propagate(start, vx, vy, duration);
+  }
+
+  /** Propagates the controls (vx, vy) for duration from start. */
+  ompl::base::ScopedState<> propagate(const ompl::base::ScopedState<>& start, double vx, double vy, double duration)
+  {
     ompl::control::Control* control = setup->spaceInformation()->allocControl();
     double* u = control->as<ompl::control::RealVectorControlSpace::ControlType>()->values;
     u[0] = vx;
@@ -64,7 +71,7 @@ struct PushExperiment
 
   double bodyCoordinate(const ompl::base::ScopedState<>& state, const std::string& body, int axis) const
   {
-    const auto i = static_cast<unsigned int>(setup->stateSpace().positionIndex(bodyIndex(paperRoom(), body)));
+    const auto i = static_cast<unsigned int>(setup->stateSpace().positionIndex(bodyIndex(scene, body)));
     return state[i + static_cast<unsigned int>(axis)];
   }
 
@@ -73,6 +80,17 @@ struct PushExperiment
     return setup->spaceInformation()->isValid(state.get());
   }
 
+  /** The block of body (position, quaternion, velocities) in state. */
+  std::vector<double> bodyBlock(const ompl::base::ScopedState<>& state, const std::string& body) const
+  {
+    const auto i = static_cast<unsigned int>(setup->stateSpace().positionIndex(bodyIndex(scene, body)));
+    std::vector<double> block;
+    for (unsigned int k = 0; k < 13; ++k)
+      block.push_back(state[i + k]);
+    return block;
+  }
+
+  const Scene& scene;
   std::unique_ptr<PlanningSetup> setup;
 };
 }  // namespace test_support

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <map>
 
 using namespace test_support;
 
@@ -77,4 +78,64 @@ TEST(Physics, FreeRobotMotionReachesTheCommandedSpeed)
   const auto end = e.run(-2.0, -1.0, 1.0, 0.0, 1.0);
   EXPECT_NEAR(e.bodyCoordinate(end, "robot", 7), 1.0, 1e-3);
   EXPECT_GT(e.bodyCoordinate(end, "robot", 0), -2.0 + 0.8);
+}
+
+namespace
+{
+const Scene& scaleScene(int bodies)
+{
+  static std::map<int, Scene> scenes;
+  if (!scenes.count(bodies))
+    scenes.emplace(bodies, loadScene(kSource + "/scenes/scale_" + std::to_string(bodies) + "/scene.yaml"));
+  return scenes.at(bodies);
+}
+}  // namespace
+
+TEST(Physics, BodiesAtRestSleep)
+{
+  PushExperiment e(true, scaleScene(16));
+  PhysicsWorld& physics = e.setup->physics();
+  const auto start = e.setup->initialState();
+  physics.writeState(start->as<ompl::base::RealVectorStateSpace::StateType>()->values);
+  EXPECT_EQ(physics.sleepingBodies(), 16u);  // the car and the 15 crates; the robot never sleeps
+}
+
+TEST(Physics, SleepingBodiesChangeNothing)
+{
+  // the same push of the car in the same room, once without and once with 15 crates at rest in the hall
+  PushExperiment alone(true, scaleScene(1)), crowded(true, scaleScene(16));
+  const auto a = alone.run(0.45, 0.6, 1.0, 0.0, 1.5);
+  const auto b = crowded.run(0.45, 0.6, 1.0, 0.0, 1.5);
+  EXPECT_GT(alone.bodyCoordinate(a, "car", 0), 1.2 + 0.3);
+  for (const char* body : {"robot", "car"})
+    EXPECT_EQ(alone.bodyBlock(a, body), crowded.bodyBlock(b, body)) << body;
+  EXPECT_EQ(crowded.bodyBlock(b, "crate_8"), crowded.bodyBlock(crowded.setup->initialState(), "crate_8"));
+}
+
+TEST(Physics, ASleepingBodyWakesBeforeItIsTouchedAndWakesWhatItPushes)
+{
+  // crate_8 (-0.18, 1.6) pushed up from below, into crate_24 of the next row 6 cm above it, and that one into
+  // crate_40 and crate_56 of the rows above; crate_7 and crate_9 stand 6 cm beside crate_8
+  PushExperiment e(false, scaleScene(64));
+  const auto start = e.setup->initialState();
+  const auto end = e.run(-0.18, 1.6 - 0.15 - 0.2 - 0.05, 0.0, 0.8, 1.2);
+  EXPECT_TRUE(e.valid(end));
+  EXPECT_GT(e.bodyCoordinate(end, "crate_8", 1), 1.6 + 0.3);
+  EXPECT_GT(e.bodyCoordinate(end, "crate_24", 1), 1.96 + 0.3);
+  EXPECT_GT(e.bodyCoordinate(end, "crate_40", 1), 2.32 + 0.3);
+  for (const char* untouched : {"crate_7", "crate_9", "crate_23", "crate_1", "car"})
+    EXPECT_EQ(e.bodyBlock(end, untouched), e.bodyBlock(start, untouched)) << untouched;
+}
+
+TEST(Physics, WithSleepersTheSameStateHasTheSameFuture)
+{
+  PushExperiment e(false, scaleScene(64));
+  const auto first = e.run(-0.18, 1.2, 0.0, 0.8, 1.2);
+  const auto onward = e.propagate(first, 0.3, 0.8, 0.5);
+  e.run(0.45, 0.6, 1.0, 0.0, 1.0);  // something else in between: the car wakes, the crates sleep again
+  const auto again = e.propagate(first, 0.3, 0.8, 0.5);
+  EXPECT_EQ(std::memcmp(onward->as<ompl::base::RealVectorStateSpace::StateType>()->values,
+                        again->as<ompl::base::RealVectorStateSpace::StateType>()->values,
+                        e.setup->physics().stateDimension() * sizeof(double)),
+            0);
 }

@@ -1,6 +1,7 @@
 #include "ontological_planner/knowledge_instantiator.h"
 
 #include <chrono>
+#include <cmath>
 
 namespace ontological_planner::core
 {
@@ -14,10 +15,15 @@ KnowledgeInstantiator::KnowledgeInstantiator(Reasoner& reasoner, const Scene& sc
 
 std::string KnowledgeInstantiator::situation(const std::vector<Pose2D>& poses) const
 {
-  std::vector<PlanarBox> boxes;
-  boxes.reserve(poses.size());
+  box_poses_.resize(poses.size(), Pose2D{std::nan(""), 0.0, 0.0});
+  world_boxes_.resize(poses.size());
   for (size_t b = 0; b < poses.size(); ++b)
-    boxes.push_back(toWorld(poses[b], body_boxes_local_[b]));
+    if (!(poses[b].x == box_poses_[b].x && poses[b].y == box_poses_[b].y && poses[b].yaw == box_poses_[b].yaw))
+    {
+      box_poses_[b] = poses[b];
+      world_boxes_[b] = toWorld(poses[b], body_boxes_local_[b]);
+    }
+  const std::vector<PlanarBox>& boxes = world_boxes_;
   std::string key;
   key.reserve(knowledge_.regions.size() * poses.size() + poses.size());
   for (const auto& region : knowledge_.regions)

@@ -71,6 +71,12 @@ PhysicsWorld::PhysicsWorld(const Scene& scene, const AbstractKnowledge& knowledg
 {
   createWorld();
   offset_.assign(scene.bodies.size(), -1);
+  for (const auto& body : scene.bodies)
+    footprints_.push_back(body.footprint());
+  written_.resize(scene.bodies.size());
+  unstepped_.assign(scene.bodies.size(), 0);
+  asleep_.assign(scene.bodies.size(), 0);
+  rest_box_.resize(scene.bodies.size());
   for (size_t i = 0; i < scene.bodies.size(); ++i)
   {
     const dGeomID geom = createBodyGeom(i);
@@ -174,6 +180,9 @@ void PhysicsWorld::letSlideFreely(size_t i, dBodyID body)
 PhysicsWorld::~PhysicsWorld()
 {
   dJointGroupDestroy(contacts_);
+  for (const dGeomID geom : geoms_)
+    if (!dSpaceQuery(space_, geom))
+      dGeomDestroy(geom);  // a sleeping body's: the space destroys only the geometry it holds
   dSpaceDestroy(space_);
   dWorldDestroy(world_);
 }
@@ -200,6 +209,11 @@ void PhysicsWorld::writeState(const double* state)
   for (const size_t i : dynamic_)
   {
     const double* s = state + offset_[i];
+    if (unstepped_[i] && std::equal(s, s + 13, written_[i].begin()))
+      continue;  // it slept since it was given this very block: ODE holds what writing it would give
+    std::copy(s, s + 13, written_[i].begin());
+    unstepped_[i] = 1;
+    asleep_[i] = 0;  // settle decides anew
     dBodyID b = bodies_[i];
     dBodySetPosition(b, s[0], s[1], s[2]);
     dBodySetQuaternion(b, s + 3);
@@ -208,6 +222,78 @@ void PhysicsWorld::writeState(const double* state)
   }
   time_ = state[stateDimension() - 1];
   dRandSetSeed(0);  // QuickStep reorders constraints with ODE's global RNG: same state, same future
+  settle();
+}
+
+std::array<double, 4> PhysicsWorld::reach(size_t i, double margin) const
+{
+  const dReal* p = dBodyGetPosition(bodies_[i]);
+  const dReal* rotation = dBodyGetRotation(bodies_[i]);  // row-major 3x4: cos(yaw) at [0], sin(yaw) at [4]
+  const PlanarBox& f = footprints_[i];
+  const double c = std::abs(rotation[0]), s = std::abs(rotation[4]);
+  const double ex = c * f.hx + s * f.hy + margin, ey = s * f.hx + c * f.hy + margin;
+  return {p[0] - ex, p[1] - ey, p[0] + ex, p[1] + ey};
+}
+
+void PhysicsWorld::settle()
+{
+  moving_.clear();
+  sleeping_.clear();
+  for (const size_t i : dynamic_)
+  {
+    if (asleep_[i])
+    {
+      sleeping_.push_back(i);  // writeState left it as it slept
+      continue;
+    }
+    dBodyID b = bodies_[i];
+    const dReal* v = dBodyGetLinearVel(b);
+    const dReal* w = dBodyGetAngularVel(b);
+    bool at_rest = i != robot_;
+    for (int k = 0; k < 3 && at_rest; ++k)
+      at_rest = std::abs(v[k]) <= kRestSpeed && std::abs(w[k]) <= kRestSpeed;
+    if (!at_rest)
+    {
+      dBodyEnable(b);
+      if (!dSpaceQuery(space_, geoms_[i]))
+        dSpaceAdd(space_, geoms_[i]);
+      moving_.push_back(i);
+      continue;
+    }
+    dBodyDisable(b);  // ODE keeps its velocity as it is: readState gives back what writeState got
+    if (dSpaceQuery(space_, geoms_[i]))
+      dSpaceRemove(space_, geoms_[i]);
+    asleep_[i] = 1;
+    rest_box_[i] = reach(i, 0.0);
+    sleeping_.push_back(i);
+  }
+  wakeNear();
+}
+
+void PhysicsWorld::wakeNear()
+{
+  // moving_ grows while we go: a woken body wakes its neighbours in turn
+  for (size_t m = 0; m < moving_.size() && !sleeping_.empty(); ++m)
+  {
+    const dReal* v = dBodyGetLinearVel(bodies_[moving_[m]]);
+    const double travel = 2.0 * std::hypot(v[0], v[1]) * step_ + kWakeMargin;
+    const auto box = reach(moving_[m], travel);
+    for (size_t k = 0; k < sleeping_.size();)
+    {
+      const auto& other = rest_box_[sleeping_[k]];
+      if (box[0] > other[2] || other[0] > box[2] || box[1] > other[3] || other[1] > box[3])
+      {
+        ++k;
+        continue;
+      }
+      const size_t woken = sleeping_[k];
+      asleep_[woken] = 0;
+      dBodyEnable(bodies_[woken]);
+      dSpaceAdd(space_, geoms_[woken]);
+      moving_.push_back(woken);
+      sleeping_.erase(sleeping_.begin() + static_cast<long>(k));
+    }
+  }
 }
 
 void PhysicsWorld::readState(double* state) const
@@ -262,6 +348,9 @@ bool PhysicsWorld::step(double vx, double vy, const ContactPolicy& policy)
   dJointSetPlane2DAngleParam(robot_drive_, dParamVel, 0.0);
   policy_ = &policy;
   forbidden_contact_ = false;
+  wakeNear();
+  for (const size_t i : moving_)
+    unstepped_[i] = 0;
   near_pairs_.clear();
   dSpaceCollide(space_, this, &PhysicsWorld::nearCallback);
   // The space hands out pairs in an order that depends on which geoms moved earlier, and QuickStep's

@@ -66,6 +66,11 @@ PlanarBox toWorld(const Pose2D& pose, const PlanarBox& local)
 
 bool boxesOverlap(const PlanarBox& a, const PlanarBox& b)
 {
+  // boxes whose circumcircles are apart cannot overlap: most pairs end here, without a sine
+  const double dx = a.cx - b.cx, dy = a.cy - b.cy;
+  const double reach = std::sqrt(a.hx * a.hx + a.hy * a.hy) + std::sqrt(b.hx * b.hx + b.hy * b.hy);
+  if (dx * dx + dy * dy >= reach * reach)
+    return false;
   for (const double angle : {a.yaw, a.yaw + M_PI / 2, b.yaw, b.yaw + M_PI / 2})
     if (!overlapOnAxis(a, b, angle))
       return false;
@@ -74,6 +79,10 @@ bool boxesOverlap(const PlanarBox& a, const PlanarBox& b)
 
 bool boxCircleOverlap(const PlanarBox& box, double cx, double cy, double r)
 {
+  const double dx = box.cx - cx, dy = box.cy - cy;
+  const double reach = std::sqrt(box.hx * box.hx + box.hy * box.hy) + r;
+  if (dx * dx + dy * dy >= reach * reach)
+    return false;
   const double d = distanceToBox(box, cx, cy);
   return d * d < (r - kTolerance) * (r - kTolerance) && r > kTolerance;
 }

@@ -60,6 +60,8 @@ private:
   const AbstractKnowledge& knowledge_;
   Mode mode_;
   std::vector<PlanarBox> body_boxes_local_;  ///< bounding box of each body in its own frame
+  mutable std::vector<Pose2D> box_poses_;    ///< the pose each of world_boxes_ was computed for
+  mutable std::vector<PlanarBox> world_boxes_;  ///< each body's box at box_poses_: bodies at rest keep theirs
   std::unordered_map<std::string, std::shared_ptr<const InstantiatedKnowledge>> cache_;
   Statistics statistics_;
 };

@@ -6,6 +6,7 @@
 
 #include <ode/ode.h>
 
+#include <array>
 #include <utility>
 #include <vector>
 
@@ -30,6 +31,14 @@ public:
  *
  * A world state is a vector of stateDimension() doubles: per dynamic body position (3), quaternion (4),
  * linear (3) and angular (3) velocity, then the time. writeState/readState copy it bit for bit.
+ *
+ * Bodies at rest sleep: writeState puts every dynamic body whose speeds in the state are at most
+ * kRestSpeed to sleep (its body disabled, so that ODE does not integrate it, and its geometry out of the
+ * collision space, so that neither the broad phase nor the solver pays for it) unless a moving body is
+ * near; before every step a sleeping body is woken as soon as a moving one comes within reach of it in
+ * that step (its footprint's box grown by twice its travel in a step plus kWakeMargin), and whoever is
+ * woken wakes its neighbours the same way. Which bodies sleep depends on the state alone: the same state
+ * has the same future. A body that slept since it was written keeps what ODE holds (writeState skips it).
  */
 class PhysicsWorld
 {
@@ -61,6 +70,11 @@ public:
 
   double timeStep() const { return step_; }
   size_t robot() const { return robot_; }
+  /** \brief How many dynamic bodies sleep now (at rest and out of reach of every moving body). */
+  size_t sleepingBodies() const { return sleeping_.size(); }
+
+  static constexpr double kRestSpeed = 1e-6;   ///< m/s and rad/s: at or below, a body in a state is at rest
+  static constexpr double kWakeMargin = 0.02;  ///< m: how near a moving body must come to wake a sleeping one
 
 private:
   /** The ODE world: no gravity (planar), the scene's CFM, ERP and QuickStep iterations. */
@@ -77,6 +91,12 @@ private:
   void driveRobot(dBodyID body, double max_push_force);
   /** A free body: planar motors braked by the floor's friction. */
   void letSlideFreely(size_t i, dBodyID body);
+  /** The world box (x_min, y_min, x_max, y_max) of dynamic body i's footprint now, grown by margin. */
+  std::array<double, 4> reach(size_t i, double margin) const;
+  /** Puts the bodies at rest to sleep, then wakes those near the moving ones. */
+  void settle();
+  /** Wakes every sleeping body within reach of a moving one in the coming step, and their neighbours. */
+  void wakeNear();
   /** Collects the broad phase's candidate pairs into near_pairs_, as body indices, lower first. */
   static void nearCallback(void* self, dGeomID a, dGeomID b);
   void collide(dGeomID a, dGeomID b);
@@ -92,6 +112,15 @@ private:
   std::vector<dGeomID> geoms_;
   std::vector<std::pair<size_t, size_t>> near_pairs_;  ///< this step's candidate pairs (scene body indices)
   std::vector<size_t> dynamic_;  ///< scene indices of dynamic bodies
+  std::vector<size_t> moving_;    ///< dynamic bodies awake now (the robot always)
+  std::vector<size_t> sleeping_;  ///< dynamic bodies asleep now
+  std::vector<char> asleep_;      ///< per scene body: asleep now
+  std::vector<std::array<double, 4>> rest_box_;  ///< per scene body: reach(i, 0) when it fell asleep
+  std::vector<PlanarBox> footprints_;                ///< per scene body
+  /** Per scene body: the state block last written to it, and whether ODE has not stepped it since (it
+   *  slept): then writing the same block again would change nothing, and writeState leaves it alone. */
+  std::vector<std::array<double, 13>> written_;
+  std::vector<char> unstepped_;
   std::vector<int> offset_;
   double time_{0.0};
   const ContactPolicy* policy_{nullptr};

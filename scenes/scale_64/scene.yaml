@@ -1,0 +1,77 @@
+# Scaling family: 64 manipulatable bodies, the car on the goal and 63 free crates at rest in the storage hall north of it, out of the way.
+# Written by scripts/make_scenes; geometry and inertia are in ../models.
+name: scale_64
+ontology: scale_64.owl
+bounds: {x: [-3.5, 3.5], y: [-2.5, 7.7]}
+physics: {friction: 0.5, gravity: 9.81, step: 0.01, cfm: 1.0e-5, erp: 0.2}
+goal: [1.2, 0.6]
+bodies:
+  - {name: robot, urdf: ../models/robot.urdf, pose: [-2.2, -1.2, 0.0]}
+  - {name: car, urdf: ../models/car.urdf, pose: [1.2, 0.6, 0.0]}
+  - {name: crate_1, urdf: ../models/crate.urdf, pose: [-2.7, 1.6, 0.0]}
+  - {name: crate_2, urdf: ../models/crate.urdf, pose: [-2.3400000000000003, 1.6, 0.0]}
+  - {name: crate_3, urdf: ../models/crate.urdf, pose: [-1.9800000000000002, 1.6, 0.0]}
+  - {name: crate_4, urdf: ../models/crate.urdf, pose: [-1.62, 1.6, 0.0]}
+  - {name: crate_5, urdf: ../models/crate.urdf, pose: [-1.2600000000000002, 1.6, 0.0]}
+  - {name: crate_6, urdf: ../models/crate.urdf, pose: [-0.9000000000000004, 1.6, 0.0]}
+  - {name: crate_7, urdf: ../models/crate.urdf, pose: [-0.54, 1.6, 0.0]}
+  - {name: crate_8, urdf: ../models/crate.urdf, pose: [-0.18000000000000016, 1.6, 0.0]}
+  - {name: crate_9, urdf: ../models/crate.urdf, pose: [0.17999999999999972, 1.6, 0.0]}
+  - {name: crate_10, urdf: ../models/crate.urdf, pose: [0.5399999999999996, 1.6, 0.0]}
+  - {name: crate_11, urdf: ../models/crate.urdf, pose: [0.8999999999999995, 1.6, 0.0]}
+  - {name: crate_12, urdf: ../models/crate.urdf, pose: [1.2599999999999998, 1.6, 0.0]}
+  - {name: crate_13, urdf: ../models/crate.urdf, pose: [1.62, 1.6, 0.0]}
+  - {name: crate_14, urdf: ../models/crate.urdf, pose: [1.9799999999999995, 1.6, 0.0]}
+  - {name: crate_15, urdf: ../models/crate.urdf, pose: [2.34, 1.6, 0.0]}
+  - {name: crate_16, urdf: ../models/crate.urdf, pose: [2.6999999999999993, 1.6, 0.0]}
+  - {name: crate_17, urdf: ../models/crate.urdf, pose: [-2.7, 1.96, 0.0]}
+  - {name: crate_18, urdf: ../models/crate.urdf, pose: [-2.3400000000000003, 1.96, 0.0]}
+  - {name: crate_19, urdf: ../models/crate.urdf, pose: [-1.9800000000000002, 1.96, 0.0]}
+  - {name: crate_20, urdf: ../models/crate.urdf, pose: [-1.62, 1.96, 0.0]}
+  - {name: crate_21, urdf: ../models/crate.urdf, pose: [-1.2600000000000002, 1.96, 0.0]}
+  - {name: crate_22, urdf: ../models/crate.urdf, pose: [-0.9000000000000004, 1.96, 0.0]}
+  - {name: crate_23, urdf: ../models/crate.urdf, pose: [-0.54, 1.96, 0.0]}
+  - {name: crate_24, urdf: ../models/crate.urdf, pose: [-0.18000000000000016, 1.96, 0.0]}
+  - {name: crate_25, urdf: ../models/crate.urdf, pose: [0.17999999999999972, 1.96, 0.0]}
+  - {name: crate_26, urdf: ../models/crate.urdf, pose: [0.5399999999999996, 1.96, 0.0]}
+  - {name: crate_27, urdf: ../models/crate.urdf, pose: [0.8999999999999995, 1.96, 0.0]}
+  - {name: crate_28, urdf: ../models/crate.urdf, pose: [1.2599999999999998, 1.96, 0.0]}
+  - {name: crate_29, urdf: ../models/crate.urdf, pose: [1.62, 1.96, 0.0]}
+  - {name: crate_30, urdf: ../models/crate.urdf, pose: [1.9799999999999995, 1.96, 0.0]}
+  - {name: crate_31, urdf: ../models/crate.urdf, pose: [2.34, 1.96, 0.0]}
+  - {name: crate_32, urdf: ../models/crate.urdf, pose: [2.6999999999999993, 1.96, 0.0]}
+  - {name: crate_33, urdf: ../models/crate.urdf, pose: [-2.7, 2.3200000000000003, 0.0]}
+  - {name: crate_34, urdf: ../models/crate.urdf, pose: [-2.3400000000000003, 2.3200000000000003, 0.0]}
+  - {name: crate_35, urdf: ../models/crate.urdf, pose: [-1.9800000000000002, 2.3200000000000003, 0.0]}
+  - {name: crate_36, urdf: ../models/crate.urdf, pose: [-1.62, 2.3200000000000003, 0.0]}
+  - {name: crate_37, urdf: ../models/crate.urdf, pose: [-1.2600000000000002, 2.3200000000000003, 0.0]}
+  - {name: crate_38, urdf: ../models/crate.urdf, pose: [-0.9000000000000004, 2.3200000000000003, 0.0]}
+  - {name: crate_39, urdf: ../models/crate.urdf, pose: [-0.54, 2.3200000000000003, 0.0]}
+  - {name: crate_40, urdf: ../models/crate.urdf, pose: [-0.18000000000000016, 2.3200000000000003, 0.0]}
+  - {name: crate_41, urdf: ../models/crate.urdf, pose: [0.17999999999999972, 2.3200000000000003, 0.0]}
+  - {name: crate_42, urdf: ../models/crate.urdf, pose: [0.5399999999999996, 2.3200000000000003, 0.0]}
+  - {name: crate_43, urdf: ../models/crate.urdf, pose: [0.8999999999999995, 2.3200000000000003, 0.0]}
+  - {name: crate_44, urdf: ../models/crate.urdf, pose: [1.2599999999999998, 2.3200000000000003, 0.0]}
+  - {name: crate_45, urdf: ../models/crate.urdf, pose: [1.62, 2.3200000000000003, 0.0]}
+  - {name: crate_46, urdf: ../models/crate.urdf, pose: [1.9799999999999995, 2.3200000000000003, 0.0]}
+  - {name: crate_47, urdf: ../models/crate.urdf, pose: [2.34, 2.3200000000000003, 0.0]}
+  - {name: crate_48, urdf: ../models/crate.urdf, pose: [2.6999999999999993, 2.3200000000000003, 0.0]}
+  - {name: crate_49, urdf: ../models/crate.urdf, pose: [-2.7, 2.68, 0.0]}
+  - {name: crate_50, urdf: ../models/crate.urdf, pose: [-2.3400000000000003, 2.68, 0.0]}
+  - {name: crate_51, urdf: ../models/crate.urdf, pose: [-1.9800000000000002, 2.68, 0.0]}
+  - {name: crate_52, urdf: ../models/crate.urdf, pose: [-1.62, 2.68, 0.0]}
+  - {name: crate_53, urdf: ../models/crate.urdf, pose: [-1.2600000000000002, 2.68, 0.0]}
+  - {name: crate_54, urdf: ../models/crate.urdf, pose: [-0.9000000000000004, 2.68, 0.0]}
+  - {name: crate_55, urdf: ../models/crate.urdf, pose: [-0.54, 2.68, 0.0]}
+  - {name: crate_56, urdf: ../models/crate.urdf, pose: [-0.18000000000000016, 2.68, 0.0]}
+  - {name: crate_57, urdf: ../models/crate.urdf, pose: [0.17999999999999972, 2.68, 0.0]}
+  - {name: crate_58, urdf: ../models/crate.urdf, pose: [0.5399999999999996, 2.68, 0.0]}
+  - {name: crate_59, urdf: ../models/crate.urdf, pose: [0.8999999999999995, 2.68, 0.0]}
+  - {name: crate_60, urdf: ../models/crate.urdf, pose: [1.2599999999999998, 2.68, 0.0]}
+  - {name: crate_61, urdf: ../models/crate.urdf, pose: [1.62, 2.68, 0.0]}
+  - {name: crate_62, urdf: ../models/crate.urdf, pose: [1.9799999999999995, 2.68, 0.0]}
+  - {name: crate_63, urdf: ../models/crate.urdf, pose: [2.34, 2.68, 0.0]}
+  - {name: wall_north, urdf: ../models/wall_long.urdf, pose: [0.0, 7.3, 0.0]}
+  - {name: wall_south, urdf: ../models/wall_long.urdf, pose: [0.0, -2.1, 0.0]}
+  - {name: wall_east, urdf: ../models/wall_storage.urdf, pose: [3.1, 2.6, 0.0]}
+  - {name: wall_west, urdf: ../models/wall_storage.urdf, pose: [-3.1, 2.6, 0.0]}
