@@ -67,6 +67,7 @@ add_library(op_core
   planner_node/core/src/knowledge_rules.cpp
   planner_node/core/src/knowledge_instantiator.cpp
   planner_node/core/src/physics_world.cpp
+  planner_node/core/src/ode_random.cpp
   planner_node/core/src/world_state_space.cpp
   planner_node/core/src/knowledge_propagator.cpp
   planner_node/core/src/planning_setup.cpp
@@ -78,7 +79,7 @@ add_library(op_core
 target_include_directories(op_core PUBLIC planner_node/core/include ${OMPL_INCLUDE_DIRS} ${ODE_INCLUDE_DIRS}
   /usr/include/eigen3)
 target_compile_definitions(op_core PUBLIC ${ODE_CFLAGS_OTHER})
-target_link_libraries(op_core PUBLIC op_reasoner_interface op_scene ${OMPL_LIBRARIES} ${ODE_LIBRARIES})
+target_link_libraries(op_core PUBLIC op_reasoner_interface op_scene ${OMPL_LIBRARIES} ${ODE_LIBRARIES} ${CMAKE_DL_LIBS})
 
 # ---------------------------------------------------------------- planner-side ROS layer and nodes
 add_library(op_ros

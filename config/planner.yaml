@@ -7,5 +7,8 @@
 #   min_control_steps  shortest control duration, in propagation steps
 #   max_control_steps  longest control duration, in propagation steps
 #   projection_cell    m, cell of the projection (robot position; with knowledge also the push) for KPIECE1, PDST, EST
+#   threads            planner instances racing on a request, seeds seed, seed + 1, ...: the first exact,
+#                      re-simulated solution wins and the response names its seed; 1 (the default) keeps the
+#                      same seed, same tree; with more, which instance wins depends on the scheduler
 #   ompl_parameters    OMPL parameters of the planner by name, e.g. {range: "0.5"} (a request may add more)
 {}

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <thread>
 
 using namespace test_support;
 
@@ -236,6 +238,50 @@ TEST(MotionPlanner, SameSeedSamePath)
     }
 }
 
+TEST(MotionPlanner, RacingInstancesAnswerWithTheWinnersSeed)
+{
+  ASSERT_TRUE(odeRandomPerThread());
+  const Scene clutter = loadScene(kSource + "/scenes/clutter_8/scene.yaml");
+  MotionPlanner planner(clutter, reasoner());
+  PlanRequest request;
+  request.planner = "RRT";
+  request.parameters.threads = 2;
+  for (const unsigned int seed : {1u, 2u, 3u, 4u, 5u, 6u})
+  {
+    request.seed = seed;
+    const auto result = planner.plan(request);
+    ASSERT_TRUE(result.success) << "seed " << seed << ": " << result.message;
+    EXPECT_TRUE(result.seed == seed || result.seed == seed + 1) << result.seed;
+    EXPECT_FALSE(result.steps.empty());
+  }
+  request.parameters.threads = 1;
+  request.seed = 3;
+  EXPECT_EQ(planner.plan(request).seed, 3u);
+}
+
+TEST(MotionPlanner, WorldsSteppedAtOnceInTwoThreadsHaveTheirOwnFutures)
+{
+  // each world alone, then both at once, five times: QuickStep's random reordering must not mix them
+  PushExperiment one(true), other(true);
+  const auto pushOne = [&] { return one.run(0.45, 0.6, 0.8, 0.1, 1.5); };
+  const auto pushOther = [&] { return other.run(0.5, 0.55, 1.0, -0.1, 1.5); };
+  const auto alone_one = pushOne(), alone_other = pushOther();
+  const size_t bytes = one.setup->physics().stateDimension() * sizeof(double);
+  const auto same = [bytes](const ompl::base::ScopedState<>& a, const ompl::base::ScopedState<>& b) {
+    return std::memcmp(a->as<ompl::base::RealVectorStateSpace::StateType>()->values,
+                       b->as<ompl::base::RealVectorStateSpace::StateType>()->values, bytes) == 0;
+  };
+  for (int round = 0; round < 5; ++round)
+  {
+    ompl::base::ScopedState<> at_once(one.setup->spaceInformation()->getStateSpace());
+    std::thread beside([&] { at_once = pushOther(); });
+    const auto mine = pushOne();
+    beside.join();
+    EXPECT_TRUE(same(mine, alone_one)) << "round " << round;
+    EXPECT_TRUE(same(at_once, alone_other)) << "round " << round;
+  }
+}
+
 TEST(MotionPlanner, BadRequestsGetAMessage)
 {
   MotionPlanner planner(paperRoom(), reasoner());
@@ -259,6 +305,14 @@ TEST(MotionPlanner, BadRequestsGetAMessage)
   result = planner.plan(request);
   EXPECT_FALSE(result.success);
   EXPECT_NE(result.message.find("multiple"), std::string::npos) << result.message;
+  request.parameters.propagation_step = 0.05;
+  for (const unsigned int threads : {0u, 65u})
+  {
+    request.parameters.threads = threads;
+    result = planner.plan(request);
+    EXPECT_FALSE(result.attempted);
+    EXPECT_NE(result.message.find("threads must be between 1 and 64"), std::string::npos) << result.message;
+  }
 }
 
 TEST(MotionPlanner, SeedZeroIsRefused)

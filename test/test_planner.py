@@ -141,6 +141,17 @@ class PlannerNode(unittest.TestCase):
             self.assertFalse(response.success, bad)
             self.assertIn(expected, response.message)
 
+    def test_racing_instances_answer_with_the_winners_seed(self):
+        for seed in (1, 2, 3):
+            response = self.request("RRT", seed, parameters=["threads=2"])
+            self.assertTrue(response.success, response.message)
+            self.check_solution(response)
+            self.assertIn(response.seed, (seed, seed + 1))
+        self.assertEqual(self.request("RRT", 5).seed, 5)
+        refused = self.request("RRT", 1, parameters=["threads=0"])
+        self.assertFalse(refused.success)
+        self.assertIn("threads must be between 1 and 64", refused.message)
+
     def test_tree_only_when_asked(self):
         self.assertEqual(len(self.request("KPIECE1", 1).tree_edges), 0)
         with_tree = self.request("KPIECE1", 1, return_tree=True)

@@ -6,8 +6,8 @@
 namespace ontological_planner::core
 {
 KnowledgeInstantiator::KnowledgeInstantiator(Reasoner& reasoner, const Scene& scene, const AbstractKnowledge& knowledge,
-                                             Mode mode)
-  : reasoner_(reasoner), scene_(scene), knowledge_(knowledge), mode_(mode)
+                                             Mode mode, std::mutex* reasoner_lock)
+  : reasoner_(reasoner), scene_(scene), knowledge_(knowledge), mode_(mode), reasoner_lock_(reasoner_lock)
 {
   for (const auto& body : scene.bodies)
     body_boxes_local_.push_back(body.footprint());
@@ -113,6 +113,9 @@ std::vector<PlannedPush> KnowledgeInstantiator::plannedPushes(const std::vector<
 std::shared_ptr<InstantiatedKnowledge> KnowledgeInstantiator::askReasoner(const std::vector<Pose2D>& poses)
 {
   ++statistics_.reasoner_queries;
+  std::unique_lock<std::mutex> lock;
+  if (reasoner_lock_)
+    lock = std::unique_lock<std::mutex>(*reasoner_lock_);
   WorldFacts facts = scene_.initialWorldFacts();
   for (size_t b = 0; b < poses.size(); ++b)
   {

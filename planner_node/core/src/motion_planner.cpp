@@ -16,18 +16,12 @@
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <thread>
 
 namespace ontological_planner::core
 {
 namespace
 {
-PlanningOptions optionsOf(const PlanRequest& request)
-{
-  PlanningOptions options;
-  options.use_knowledge = request.use_knowledge;
-  options.parameters = request.parameters;
-  return options;
-}
 
 /** Seeds every OMPL RNG created from now on (the planner's, the samplers'); OMPL warns after the first time. */
 void seedOmpl(unsigned int seed)
@@ -38,16 +32,18 @@ void seedOmpl(unsigned int seed)
   ompl::msg::setLogLevel(level);
 }
 
-/** The time limit, or earlier when the request's cancellation is set. */
-ompl::base::PlannerTerminationCondition terminationCondition(const PlanRequest& request)
+/** The time limit, or earlier when the request's cancellation is set or stop() turns true. */
+ompl::base::PlannerTerminationCondition terminationCondition(const PlanRequest& request,
+                                                             const std::function<bool()>& stop)
 {
-  auto timed = ompl::base::timedPlannerTerminationCondition(request.time_limit);
-  if (!request.cancellation)
-    return timed;
   const auto cancellation = request.cancellation;
   return ompl::base::plannerOrTerminationCondition(
-      timed, ompl::base::PlannerTerminationCondition([cancellation] { return cancellation->cancelled(); }));
+      ompl::base::timedPlannerTerminationCondition(request.time_limit),
+      ompl::base::PlannerTerminationCondition(
+          [cancellation, stop] { return (cancellation && cancellation->cancelled()) || stop(); }));
 }
+
+constexpr unsigned int kMaxThreads = 64;
 
 template <typename Planner>
 ompl::base::PlannerPtr withGoalBias(const ompl::control::SpaceInformationPtr& si, double goal_bias)
@@ -121,6 +117,11 @@ std::optional<std::string> requestProblem(const PlanRequest& request)
     return "heading_spread must be an angle in [0, pi] rad, got " + std::to_string(request.parameters.heading_spread);
   if (request.seed == 0)
     return "seed must be at least 1 (OMPL cannot be seeded with 0)";
+  const unsigned int threads = request.parameters.threads;
+  if (threads < 1 || threads > kMaxThreads)
+    return "threads must be between 1 and " + std::to_string(kMaxThreads) + ", got " + std::to_string(threads);
+  if (threads > 1 && !odeRandomPerThread())
+    return "threads > 1 needs ODE's random numbers per thread: link op_core before libode";
   const PlannerParameters& p = request.parameters;
   if (!(p.goal_bias >= 0.0 && p.goal_bias <= 1.0))
     return "goal_bias must be a probability in [0, 1], got " + std::to_string(p.goal_bias);
@@ -144,25 +145,82 @@ PlanResult MotionPlanner::plan(const PlanRequest& request)
   try
   {
     seedOmpl(request.seed);
-    PlanningSetup setup(scene_, reasoner_, optionsOf(request));  // lines 1-2: ReadTheWorld, FormulateOntology
-    describeStart(setup, result);
+    const AbstractKnowledge knowledge = formulateOntology(reasoner_, scene_);  // lines 1-2
+    const PlanningOptions options = optionsOf(request);
+    const unsigned int threads = request.parameters.threads;
+    std::vector<std::unique_ptr<PlanningSetup>> setups;
+    setups.push_back(std::make_unique<PlanningSetup>(scene_, reasoner_, options, knowledge));
+    describeStart(*setups.front(), result);
     result.attempted = true;
+    result.seed = request.seed;
     if (request.use_knowledge && provenInfeasible(result))  // the baseline plans on: it is the comparison
       return result;
-    setUpProblem(setup, request);
-    const ompl::base::PlannerStatus status = growTree(setup, request, result);  // lines 3-10
+    // instance i plans with seed + i; its problem is set up before any instance starts, each after its seed
+    std::vector<PlanRequest> requests(threads, request);
+    for (unsigned int i = 0; i < threads; ++i)
+    {
+      requests[i].seed = request.seed + i;
+      if (i > 0)
+      {
+        requests[i].progress = nullptr;  // feedback follows the first instance
+        seedOmpl(requests[i].seed);
+        setups.push_back(std::make_unique<PlanningSetup>(scene_, reasoner_, options, knowledge));
+      }
+      setUpProblem(*setups[i], requests[i]);
+    }
+    std::vector<PlanResult> results(threads, result);
+    std::atomic<int> winner{-1};
+    const auto decided = [&winner] { return winner.load() >= 0; };
+    const auto race = [&](unsigned int i) {
+      runInstance(*setups[i], requests[i], decided, results[i]);
+      results[i].seed = requests[i].seed;
+      int none = -1;
+      if (results[i].success)
+        winner.compare_exchange_strong(none, static_cast<int>(i));
+    };
+    std::vector<std::thread> others;
+    for (unsigned int i = 1; i < threads; ++i)
+      others.emplace_back(race, i);
+    race(0);
+    for (auto& thread : others)
+      thread.join();
+    // the winner, else the first instance that found an exact solution (rejected), else the first
+    size_t answer = 0;
+    if (winner >= 0)
+      answer = static_cast<size_t>(winner.load());
+    else
+      for (size_t i = results.size(); i-- > 0;)
+        if (results[i].exact)
+          answer = i;
+    return results[answer];
+  }
+  catch (const std::exception& e)
+  {
+    result.success = false;
+    result.message = e.what();
+  }
+  return result;
+}
+
+void MotionPlanner::runInstance(PlanningSetup& setup, const PlanRequest& request, const std::function<bool()>& stop,
+                                PlanResult& result)
+{
+  try
+  {
+    const ompl::base::PlannerStatus status = growTree(setup, request, stop, result);  // lines 3-10
     if (request.cancellation && request.cancellation->cancelled())
     {
       result.message = "stopped after " + std::to_string(result.planning_time) + " s: " + request.cancellation->reason();
-      return result;
+      return;
     }
     readTree(setup, result);
     if (!result.exact)
     {
-      result.message = status == ompl::base::PlannerStatus::APPROXIMATE_SOLUTION
+      result.message = stop() ? "stopped: another planner instance found a solution first"
+                       : status == ompl::base::PlannerStatus::APPROXIMATE_SOLUTION
                            ? "no exact solution within " + std::to_string(request.time_limit) + " s (approximate only)"
                            : "no solution within " + std::to_string(request.time_limit) + " s";
-      return result;
+      return;
     }
     const std::string problem = resimulate(request, setup.knowledge(), setup.simpleSetup().getSolutionPath(), result);
     result.success = problem.empty();
@@ -175,7 +233,16 @@ PlanResult MotionPlanner::plan(const PlanRequest& request)
     result.success = false;
     result.message = e.what();
   }
-  return result;
+}
+
+PlanningOptions MotionPlanner::optionsOf(const PlanRequest& request)
+{
+  PlanningOptions options;
+  options.use_knowledge = request.use_knowledge;
+  options.parameters = request.parameters;
+  if (request.parameters.threads > 1)
+    options.reasoner_lock = &reasoner_lock_;  // racing instances ask the one reasoner in turn
+  return options;
 }
 
 bool MotionPlanner::provenInfeasible(PlanResult& result)
@@ -267,12 +334,12 @@ void MotionPlanner::setUpProblem(PlanningSetup& setup, const PlanRequest& reques
 }
 
 ompl::base::PlannerStatus MotionPlanner::growTree(PlanningSetup& setup, const PlanRequest& request,
-                                                  PlanResult& result)
+                                                  const std::function<bool()>& stop, PlanResult& result)
 {
   const auto start = std::chrono::steady_clock::now();
   if (request.progress)
     request.progress->started();
-  const ompl::base::PlannerStatus status = setup.simpleSetup().solve(terminationCondition(request));
+  const ompl::base::PlannerStatus status = setup.simpleSetup().solve(terminationCondition(request, stop));
   if (request.progress)
     request.progress->finished();
   result.planning_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

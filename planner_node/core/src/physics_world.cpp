@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <mutex>
+#include <stdexcept>
 
 namespace ontological_planner::core
 {
@@ -14,6 +15,14 @@ void initOde()
 {
   static std::once_flag once;
   std::call_once(once, [] { dInitODE2(0); });
+}
+
+/** ODE's data for the calling thread (worlds are stepped from the threads of racing planner instances). */
+void initOdeThread()
+{
+  static thread_local const bool ready = dAllocateODEDataForThread(dAllocateMaskAll) != 0;
+  if (!ready)
+    throw std::runtime_error("ODE cannot allocate its data for this thread");
 }
 
 dGeomID createGeom(dSpaceID space, const Shape& shape)
@@ -100,6 +109,9 @@ void PhysicsWorld::createWorld()
 {
   initOde();
   world_ = dWorldCreate();
+  // a stepping implementation of the world's own: ODE's default one is shared by every world of the process
+  threading_ = dThreadingAllocateSelfThreadedImplementation();
+  dWorldSetStepThreadingImplementation(world_, dThreadingImplementationGetFunctions(threading_), threading_);
   space_ = dHashSpaceCreate(nullptr);
   contacts_ = dJointGroupCreate(0);
   dWorldSetGravity(world_, 0, 0, 0);  // planar: floor friction is modelled by joint motors
@@ -184,7 +196,9 @@ PhysicsWorld::~PhysicsWorld()
     if (!dSpaceQuery(space_, geom))
       dGeomDestroy(geom);  // a sleeping body's: the space destroys only the geometry it holds
   dSpaceDestroy(space_);
+  dWorldSetStepThreadingImplementation(world_, nullptr, nullptr);
   dWorldDestroy(world_);
+  dThreadingFreeImplementation(threading_);
 }
 
 std::vector<double> PhysicsWorld::initialState() const
@@ -206,6 +220,7 @@ std::vector<double> PhysicsWorld::initialState() const
 
 void PhysicsWorld::writeState(const double* state)
 {
+  initOdeThread();
   for (const size_t i : dynamic_)
   {
     const double* s = state + offset_[i];
@@ -221,7 +236,7 @@ void PhysicsWorld::writeState(const double* state)
     dBodySetAngularVel(b, s[10], s[11], s[12]);
   }
   time_ = state[stateDimension() - 1];
-  dRandSetSeed(0);  // QuickStep reorders constraints with ODE's global RNG: same state, same future
+  dRandSetSeed(0);  // QuickStep reorders constraints with this thread's random numbers: same state, same future
   settle();
 }
 

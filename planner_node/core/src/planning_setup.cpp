@@ -22,7 +22,8 @@ PlanningSetup::PlanningSetup(const Scene& scene, Reasoner& reasoner, const Plann
   std::vector<WorldStateSpace::PushedBody> pushed;  // what the projection counts: the pushes knowledge leads to
   if (options.use_knowledge)
   {
-    instantiator_ = std::make_unique<KnowledgeInstantiator>(reasoner, scene, knowledge_, options.knowledge_mode);
+    instantiator_ = std::make_unique<KnowledgeInstantiator>(reasoner, scene, knowledge_, options.knowledge_mode,
+                                                            options.reasoner_lock);
     std::vector<Pose2D> poses;
     physics_->poses(physics_->initialState().data(), poses);
     const auto kappa = instantiator_->instantiate(poses);

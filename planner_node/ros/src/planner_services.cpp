@@ -74,6 +74,7 @@ void visitParameters(core::PlannerParameters& p, Visit visit)
   visit("min_control_steps", p.min_control_steps);
   visit("max_control_steps", p.max_control_steps);
   visit("projection_cell", p.projection_cell);
+  visit("threads", p.threads);
 }
 
 void readParameter(const ros::NodeHandle& nh, const std::string& name, double& value)
@@ -529,6 +530,7 @@ void PlannerServices::fillResponse(const core::Scene& s, const core::PlanResult&
   res.exact = result.exact;
   res.message = result.message;
   res.infeasible = result.infeasible;
+  res.seed = result.seed;
   res.planning_time = result.planning_time;
   res.tree_states = result.tree_states;
   res.reasoner_queries = static_cast<uint32_t>(result.knowledge.reasoner_queries);

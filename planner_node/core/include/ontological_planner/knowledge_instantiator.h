@@ -4,6 +4,7 @@
 #include "ontological_planner/knowledge_rules.h"
 
 #include <memory>
+#include <mutex>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -40,7 +41,10 @@ public:
     double seconds{0.0};  ///< wall time spent in instantiate (situation, cache, reasoner)
   };
 
-  KnowledgeInstantiator(Reasoner& reasoner, const Scene& scene, const AbstractKnowledge& knowledge, Mode mode);
+  /** reasoner_lock, when given, is held while the reasoner is asked (it holds one world): instantiators of
+   *  planners racing in threads share it, and the reasoner with it. */
+  KnowledgeInstantiator(Reasoner& reasoner, const Scene& scene, const AbstractKnowledge& knowledge, Mode mode,
+                        std::mutex* reasoner_lock = nullptr);
 
   /** \brief kappa for bodies at poses (indexed as Scene::bodies). */
   std::shared_ptr<const InstantiatedKnowledge> instantiate(const std::vector<Pose2D>& poses);
@@ -59,6 +63,7 @@ private:
   const Scene& scene_;
   const AbstractKnowledge& knowledge_;
   Mode mode_;
+  std::mutex* reasoner_lock_;
   std::vector<PlanarBox> body_boxes_local_;  ///< bounding box of each body in its own frame
   mutable std::vector<Pose2D> box_poses_;    ///< the pose each of world_boxes_ was computed for
   mutable std::vector<PlanarBox> world_boxes_;  ///< each body's box at box_poses_: bodies at rest keep theirs

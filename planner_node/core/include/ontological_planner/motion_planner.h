@@ -6,6 +6,7 @@
 #include <ompl/base/Planner.h>
 
 #include <atomic>
+#include <functional>
 #include <optional>
 #include <memory>
 #include <mutex>
@@ -83,6 +84,7 @@ struct PlanResult
   bool attempted{false};  ///< the planner ran: false when the request, the scene or its knowledge was refused
   bool infeasible{false};  ///< with knowledge: the reasoner proved the goal cannot be freed (message says why)
   std::string message;
+  unsigned int seed{0};  ///< the seed of the planner instance whose answer this is (PlannerParameters::threads)
   double planning_time{0.0};
   double solution_difference{0.0};  ///< goal distance of the best path's end (0 for an exact solution)
   double solution_length{0.0};      ///< length of the best path in the state space's metric
@@ -136,14 +138,21 @@ public:
   PlanResult describe(const PlanRequest& request);
 
 private:
+  /** The options of the request's planning setups: with several threads they share reasoner_lock_. */
+  PlanningOptions optionsOf(const PlanRequest& request);
   /** With knowledge: whether the reasoner proves that the goal cannot be freed (goal_infeasible/2); says why. */
   bool provenInfeasible(PlanResult& result);
   /** What the plan started from: the robot, the goal radius and the regions with their validity. */
   void describeStart(const PlanningSetup& setup, PlanResult& result);
   /** The OMPL problem: start, goal region (KnowledgeGoal), guided controls with knowledge, planner, objective. */
   static void setUpProblem(PlanningSetup& setup, const PlanRequest& request);
-  /** Lets the planner grow its tree until a solution, the time limit or the cancellation; times it. */
-  static ompl::base::PlannerStatus growTree(PlanningSetup& setup, const PlanRequest& request, PlanResult& result);
+  /** One planner instance's run on its own setup: grows the tree, and re-simulates and explains a solution;
+   *  stops early when stop() turns true (another instance has won). */
+  void runInstance(PlanningSetup& setup, const PlanRequest& request, const std::function<bool()>& stop,
+                   PlanResult& result);
+  /** Lets the planner grow its tree until a solution, the time limit, the cancellation or stop(); times it. */
+  static ompl::base::PlannerStatus growTree(PlanningSetup& setup, const PlanRequest& request,
+                                            const std::function<bool()>& stop, PlanResult& result);
   /** The tree's size and robot edges, and the best path's goal distance and length. */
   static void readTree(PlanningSetup& setup, PlanResult& result);
   /** Re-simulates controls from the start in a fresh world (same K); fills the trajectory; "" or what went wrong. */
@@ -152,6 +161,7 @@ private:
 
   const Scene& scene_;
   Reasoner& reasoner_;
+  std::mutex reasoner_lock_;  ///< held by racing planner instances while they ask the reasoner (one world)
 };
 
 }  // namespace ontological_planner::core

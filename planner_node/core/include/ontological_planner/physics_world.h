@@ -22,6 +22,13 @@ public:
 };
 
 /**
+ * \brief Whether ODE draws its random numbers (QuickStep's reordering of constraints) from a sequence of the
+ * calling thread's (ode_random.cpp) rather than from its one global sequence: worlds stepped in several threads
+ * then have the futures they would have alone. False only in a program that links libode before op_core.
+ */
+bool odeRandomPerThread();
+
+/**
  * \brief The ODE world of a scene: planar dynamics, q_{t+1} = f(q_t, u_t).
  *
  * Anchored bodies are static geometry. Every other body moves in the plane with Coulomb floor friction
@@ -105,6 +112,7 @@ private:
   size_t robot_;
   double step_, cfm_, erp_;
   dWorldID world_{nullptr};
+  dThreadingImplementationID threading_{nullptr};  ///< the world's own (ODE's default is shared by all worlds)
   dSpaceID space_{nullptr};
   dJointGroupID contacts_{nullptr};
   dJointID robot_drive_{nullptr};

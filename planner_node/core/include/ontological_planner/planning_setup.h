@@ -25,6 +25,10 @@ struct PlannerParameters
   unsigned int min_control_steps{1};  ///< shortest control duration, in propagation steps
   unsigned int max_control_steps{20}; ///< longest control duration, in propagation steps
   double projection_cell{0.25};       ///< m, cell size of the projection (robot position, push displacement)
+  /// planner instances racing on a request (MotionPlanner), each with its own ODE world and seed (seed,
+  /// seed + 1, ...); the first exact, re-simulated solution wins. 1: the same seed gives the same tree; more:
+  /// the answer is the winner's (PlanResult::seed names it), and which one wins depends on the scheduler
+  unsigned int threads{1};
   /** OMPL parameters of the planner by name (its ParamSet, e.g. {"range", "0.5"}), set after the above. */
   std::vector<std::pair<std::string, std::string>> ompl_parameters;
 };
@@ -35,6 +39,7 @@ struct PlanningOptions
   bool use_knowledge{true};  ///< false: the paper's baseline (same physics, no kappa)
   KnowledgeInstantiator::Mode knowledge_mode{KnowledgeInstantiator::Mode::Cached};
   PlannerParameters parameters;
+  std::mutex* reasoner_lock{nullptr};  ///< shared by setups planning at once over one reasoner (KnowledgeInstantiator)
 };
 
 /**
