@@ -40,8 +40,10 @@ box_to_world(Pose, Box, _) :-
 %   True when the interiors of two oriented boxes intersect.
 
 boxes_overlap(A, B) :-
-    A = box(_, _, YawA, _, _),
-    B = box(_, _, YawB, _, _),
+    A = box(Ax, Ay, YawA, AHx, AHy),
+    B = box(Bx, By, YawB, BHx, BHy),
+    % boxes whose circumcircles are apart cannot overlap: most pairs end here, without a sine
+    (Ax-Bx)**2 + (Ay-By)**2 < (sqrt(AHx**2 + AHy**2) + sqrt(BHx**2 + BHy**2))**2,
     forall(member(Axis, [YawA, YawA+pi/2, YawB, YawB+pi/2]),
            overlap_on_axis(A, B, Axis)).
 
@@ -69,6 +71,7 @@ projection(box(Cx, Cy, Yaw, Hx, Hy), Ux, Uy, Min, Max) :-
 %   intersect.
 
 box_circle_overlap(box(Bx, By, Yaw, Hx, Hy), Cx, Cy, Radius) :-
+    (Bx-Cx)**2 + (By-Cy)**2 < (sqrt(Hx**2 + Hy**2) + Radius)**2,
     local_point(Bx, By, Yaw, Cx, Cy, Lx, Ly),
     Qx is max(-Hx, min(Hx, Lx)),
     Qy is max(-Hy, min(Hy, Ly)),

@@ -126,6 +126,8 @@ std::shared_ptr<InstantiatedKnowledge> KnowledgeInstantiator::askReasoner(const 
   reasoner_.updateWorld(facts);
   auto kappa = std::make_shared<InstantiatedKnowledge>();
   kappa->region_valid.assign(knowledge_.regions.size(), false);
+  // the robot, and bodies no answer names, keep their class in K; rule 5 can change constrained bodies only
+  kappa->effective_class = knowledge_.classes;
   for (size_t body = 0; body < scene_.bodies.size(); ++body)
   {
     if (knowledge_.classes[body] != BodyClass::Constrained)
@@ -134,16 +136,13 @@ std::shared_ptr<InstantiatedKnowledge> KnowledgeInstantiator::askReasoner(const 
       for (const size_t r : knowledge_.regionsOf(body))
         if (knowledge_.regions[r].element == answer.element)
           kappa->region_valid[r] = answer.valid;
+    for (const auto& answer : reasoner_.effectiveClassOf(scene_.bodies[body].name))
+      kappa->effective_class[body] = bodyClassNamed(answer.effective_class);
   }
   for (const auto& name : reasoner_.goalOccupants())
     for (size_t b = 0; b < scene_.bodies.size(); ++b)
       if (scene_.bodies[b].name == name)
         kappa->goal_occupants.push_back(b);
-  kappa->effective_class = knowledge_.classes;  // the robot, and bodies no answer names, keep their class in K
-  for (const auto& answer : reasoner_.effectiveClasses())
-    for (size_t b = 0; b < scene_.bodies.size(); ++b)
-      if (scene_.bodies[b].name == answer.object)
-        kappa->effective_class[b] = bodyClassNamed(answer.effective_class);
   if (!kappa->goal_occupants.empty())
     kappa->clearing_plan = plannedPushes(reasoner_.clearingPlan());
   return kappa;

@@ -121,10 +121,12 @@ std::vector<core::RegionValidity> RosReasonerClient::validRegionsOf(const std::s
   return result;
 }
 
-std::vector<core::EffectiveClass> RosReasonerClient::effectiveClasses()
+std::vector<core::EffectiveClass> RosReasonerClient::effectiveClassOf(const std::string& object)
 {
+  EffectiveClass srv;
+  srv.request.object = object;
   std::vector<core::EffectiveClass> result;
-  for (const auto& s : call("effective_class", EffectiveClass()).solutions)
+  for (const auto& s : call("effective_class", srv).solutions)
     result.push_back({s.object, s.effective_class, s.reason});
   return result;
 }

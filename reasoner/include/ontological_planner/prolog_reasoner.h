@@ -36,7 +36,10 @@ public:
     return validRegions(object, "", "");
   }
   TaskKnowledge taskKnowledge() override;
-  std::vector<EffectiveClass> effectiveClasses() override { return effectiveClasses("", ""); }
+  std::vector<EffectiveClass> effectiveClassOf(const std::string& object) override
+  {
+    return effectiveClasses(object, "");
+  }
   std::vector<GoalInfeasibility> goalInfeasibility() override;
   std::vector<ClearingStep> clearingPlan() override;
 

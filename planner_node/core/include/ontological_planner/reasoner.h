@@ -128,8 +128,8 @@ public:
   virtual std::vector<RegionValidity> validRegionsOf(const std::string& object) = 0;
   /** \brief The task's robot, goal radius and robot limits. */
   virtual TaskKnowledge taskKnowledge() = 0;
-  /** \brief All answers of effective_class(O, C, R) at the current world. */
-  virtual std::vector<EffectiveClass> effectiveClasses() = 0;
+  /** \brief The answers of effective_class(object, C, R) at the current world. */
+  virtual std::vector<EffectiveClass> effectiveClassOf(const std::string& object) = 0;
   /** \brief All answers of goal_infeasible(O, R) at the current world: empty unless the goal provably cannot be freed. */
   virtual std::vector<GoalInfeasibility> goalInfeasibility() = 0;
   /** \brief The steps of clearing_plan/2 at the current world, in order (empty when there is none). */

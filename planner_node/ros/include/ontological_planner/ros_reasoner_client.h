@@ -33,7 +33,7 @@ public:
   std::vector<core::RegionValidity> validRegions() override { return validRegionsOf(""); }
   std::vector<core::RegionValidity> validRegionsOf(const std::string& object) override;
   core::TaskKnowledge taskKnowledge() override;
-  std::vector<core::EffectiveClass> effectiveClasses() override;
+  std::vector<core::EffectiveClass> effectiveClassOf(const std::string& object) override;
   std::vector<core::GoalInfeasibility> goalInfeasibility() override;
   std::vector<core::ClearingStep> clearingPlan() override;
 
