@@ -150,11 +150,7 @@ stopping_body(Obj, Box, _, _, Body, fixed) :-
     fixed_body_overlapping(Obj, Box, Body),
     !.
 stopping_body(Obj, Box, Depth, Chain, Body, Why) :-
-    task_knowledge(Robot, _, _, _),
-    world_body(Body, pose(X, Y, Yaw), size(Hx, Hy, _), _, _),
-    Body \== Obj,
-    Body \== Robot,
-    boxes_overlap(Box, box(X, Y, Yaw, Hx, Hy)),
+    other_body_overlapping(Obj, Box, Body, _),
     stuck(Body, box(Box), Depth, Chain, Why),
     !.
 
@@ -165,11 +161,17 @@ stop_term(Kind, Element, Body, Why, Stop) :-
     Stop =.. [Kind, Element, Body, Why].
 
 fixed_body_overlapping(Obj, Box, Body) :-
+    other_body_overlapping(Obj, Box, Body, Anchored),
+    always_fixed(Body, Anchored).
+
+%   other_body_overlapping(+Obj, +Box, -Body, -Anchored): a body of the world
+%   at hand, neither Obj nor the robot, that overlaps Box.
+
+other_body_overlapping(Obj, Box, Body, Anchored) :-
     task_knowledge(Robot, _, _, _),
     world_body(Body, pose(X, Y, Yaw), size(Hx, Hy, _), _, Anchored),
     Body \== Obj,
     Body \== Robot,
-    always_fixed(Body, Anchored),
     boxes_overlap(Box, box(X, Y, Yaw, Hx, Hy)).
 
 always_fixed(_, true) :- !.

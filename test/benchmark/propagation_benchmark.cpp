@@ -75,27 +75,32 @@ Walk randomWalk(PlanningSetup& setup, int propagations)
   return walk;
 }
 
-// seconds per ODE step of the knowledge-aware propagation along walk, the median of kRounds passes
-double propagationPerStep(PlanningSetup& setup, const Walk& walk, int steps_per_propagation)
+// seconds of one pass of the knowledge-aware propagation along walk
+double propagationPass(PlanningSetup& setup, const Walk& walk)
 {
   const auto& si = setup.spaceInformation();
   const double duration = si->getPropagationStepSize();
   ompl::base::ScopedState<> next(si->getStateSpace());
   ompl::control::Control* control = si->allocControl();
   double* u = control->as<ompl::control::RealVectorControlSpace::ControlType>()->values;
+  const auto t0 = Clock::now();
+  for (size_t i = 0; i < walk.states.size(); ++i)
+  {
+    u[0] = walk.controls[i][0];
+    u[1] = walk.controls[i][1];
+    setup.propagator().propagate(walk.states[i].get(), control, duration, next.get());
+  }
+  const double elapsed = seconds(t0);
+  si->freeControl(control);
+  return elapsed;
+}
+
+// seconds per ODE step of the knowledge-aware propagation along walk, the median of kRounds passes
+double propagationPerStep(PlanningSetup& setup, const Walk& walk, int steps_per_propagation)
+{
   std::vector<double> rounds;
   for (int round = 0; round < kRounds; ++round)
-  {
-    const auto t0 = Clock::now();
-    for (size_t i = 0; i < walk.states.size(); ++i)
-    {
-      u[0] = walk.controls[i][0];
-      u[1] = walk.controls[i][1];
-      setup.propagator().propagate(walk.states[i].get(), control, duration, next.get());
-    }
-    rounds.push_back(seconds(t0));
-  }
-  si->freeControl(control);
+    rounds.push_back(propagationPass(setup, walk));
   return median(rounds) / (static_cast<double>(walk.states.size()) * steps_per_propagation);
 }
 }  // namespace
@@ -116,9 +121,6 @@ int main(int argc, char** argv)
   const Walk walk = randomWalk(setup, propagations);
   const auto& states = walk.states;
   const auto& controls = walk.controls;
-  ompl::base::ScopedState<> next(si->getStateSpace());
-  ompl::control::Control* control = si->allocControl();
-  double* u = control->as<ompl::control::RealVectorControlSpace::ControlType>()->values;
 
   const AllowEverything allow;
   PhysicsWorld& physics = setup.physics();
@@ -132,23 +134,13 @@ int main(int argc, char** argv)
     }
     return seconds(t0);
   };
-  const auto knowledgePass = [&] {
-    const auto t0 = Clock::now();
-    for (int i = 0; i < propagations; ++i)
-    {
-      u[0] = controls[i][0];
-      u[1] = controls[i][1];
-      setup.propagator().propagate(states[i].get(), control, duration, next.get());
-    }
-    return seconds(t0);
-  };
   // the two passes alternate, and each figure is the median of its rounds: a VM's noise moves single passes
   // by up to a quarter
   std::vector<double> raw_rounds, knowledge_rounds;
   for (int round = 0; round < kRounds; ++round)
   {
     raw_rounds.push_back(rawPass());
-    knowledge_rounds.push_back(knowledgePass());
+    knowledge_rounds.push_back(propagationPass(setup, walk));
   }
   const double raw = median(raw_rounds);
   const double with_knowledge = median(knowledge_rounds);
@@ -161,7 +153,6 @@ int main(int argc, char** argv)
     setup.instantiator()->instantiate(poses);
   }
   const double kappa = seconds(t0);
-  si->freeControl(control);
 
   const double total_steps = static_cast<double>(propagations) * steps_per_propagation;
   const auto& stats = setup.instantiator()->statistics();
