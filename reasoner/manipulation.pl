@@ -5,6 +5,10 @@
             valid_region/3,             % ?Obj, ?ObjElement, ?ValidRegion
             fixed_because/2,            % ?Obj, ?Reason
             manipulation_region/4,      % ?Obj, ?ObjElement, -LocalBox, -WorldBox
+            grasp_region/4,             % ?Obj, ?ObjElement, -LocalBox, -WorldBox
+            place_region/3,             % ?Obj, -Kind, -WorldBox
+            gripper/3,                  % -MaxPayload, -MaxGraspWidth, -GraspRegionDepth
+            goal_object/1,              % -Obj
             task_knowledge/4            % -Robot, -GoalRadius, -MaxPushForce, -MaxSpeed
           ]).
 :- set_prolog_flag(optimise, true).
@@ -30,10 +34,16 @@ facts of module world_state:
     and can carry its mass;
   - each pushable part has a manipulation region: a box adjacent to the
     part's face, as wide as the face and manipulationRegionDepth deep,
-    computed from the object's bounding box;
-  - a manipulation region is valid when no other body (the robot aside)
-    overlaps it; the goal region is occupied by every object whose bounding
-    box intersects it.
+    computed from the object's bounding box; each part that admits pick has
+    a grasp region, the same box graspRegionDepth (the robot's) deep;
+  - a part's regions are valid when no other body (the robot aside)
+    overlaps them; the goal region is occupied by every object whose bounding
+    box intersects it (the object a GoalState names aside: its goal is to be
+    there);
+  - a held object may be put down in a place region: the task's target
+    region when the goal names that object, and free floor: cells of the
+    world bounds where the object's footprint, turned any way, overlaps
+    neither the goal region, nor another body.
 
 Object and element names are the local names of the scene's individuals.
 Atoms bound to names the scene does not know raise existence errors.
@@ -108,9 +118,7 @@ pushable(Obj, constrained, Nx, Ny) :-
            abs(Nx*Dx + Ny*Dy) >= cos(pi/12) )).
 
 graspable(Obj, Nx, Ny) :-
-    task_knowledge(Robot, _, _, _),
-    value(Robot, maxPayload, Payload),
-    value(Robot, maxGraspWidth, GraspWidth),
+    gripper(Payload, GraspWidth, _),
     body(Obj, _, Size, Mass, _),
     Mass =< Payload,
     once(( part(Obj, _, Ox, Oy), Nx*Ox + Ny*Oy =< -cos(pi/12) )),
@@ -148,9 +156,23 @@ extent_along(size(Hx, Hy, _), Nx, Ny, Extent) :-
 
 manipulation_region(Obj, Element, Local, World) :-
     action_type(Obj, Element, push),
+    required_value(Element, manipulationRegionDepth, Depth),
+    face_region(Obj, Element, Depth, Local, World).
+
+%!  grasp_region(?Obj, ?ObjElement, -LocalBox, -WorldBox) is nondet.
+%
+%   The grasp region of an element that admits pick: where the robot's centre
+%   must be to grasp Obj there, a box adjacent to the element's face,
+%   graspRegionDepth deep, in the object's frame and in the world.
+
+grasp_region(Obj, Element, Local, World) :-
+    action_type(Obj, Element, pick),
+    gripper(_, _, Depth),
+    face_region(Obj, Element, Depth, Local, World).
+
+face_region(Obj, Element, Depth, Local, World) :-
     body(Obj, Pose, Size, _, _),
     part(Obj, Element, Nx, Ny),
-    required_value(Element, manipulationRegionDepth, Depth),
     extent_along(Size, Nx, Ny, Along),
     extent_along(Size, Ny, Nx, Across),
     Distance is Along + Depth/2,
@@ -160,21 +182,43 @@ manipulation_region(Obj, Element, Local, World) :-
     Local = box(Cx, Cy, Yaw, HalfDepth, Across),
     box_to_world(Pose, Local, World).
 
+%!  gripper(-MaxPayload, -MaxGraspWidth, -GraspRegionDepth) is semidet.
+%
+%   The task robot's gripper; fails when the robot has none (it lacks one of
+%   maxPayload, maxGraspWidth and graspRegionDepth).
+
+gripper(Payload, Width, Depth) :-
+    task_knowledge(Robot, _, _, _),
+    value(Robot, maxPayload, P), number(P),
+    value(Robot, maxGraspWidth, W), number(W),
+    value(Robot, graspRegionDepth, D), number(D),
+    !,
+    Payload = P, Width = W, Depth = D.
+
 %!  valid_region(?Obj, ?ObjElement, ?ValidRegion) is nondet.
 %
-%   ValidRegion is `true` when the manipulation region of ObjElement is free
-%   of other bodies (the robot does not count), `false` otherwise.
+%   ValidRegion is `true` when the regions of ObjElement (its manipulation
+%   region when it admits push, its grasp region when it admits pick) are
+%   free of other bodies (the robot does not count), `false` otherwise.
 %
 %   @error type_error(boolean, ValidRegion) if bound to another term.
 
 valid_region(Obj, Element, Valid) :-
     (   var(Valid) -> true ; must_be(boolean, Valid) ),
-    manipulation_region(Obj, Element, _, Region),
-    (   region_occupied(Obj, Region)
+    element_regions(Obj, Element, Regions),
+    (   member(Region, Regions), region_occupied(Obj, Region)
     ->  V = false
     ;   V = true
     ),
     Valid = V.
+
+element_regions(Obj, Element, Regions) :-
+    object_classification(Obj, manipulatable, _),
+    part(Obj, Element, _, _),
+    findall(World, manipulation_region(Obj, Element, _, World), Push),
+    findall(World, grasp_region(Obj, Element, _, World), Grasp),
+    append(Push, Grasp, Regions),
+    Regions \== [].
 
 region_occupied(Obj, Region) :-
     task_knowledge(Robot, _, _, _),
@@ -185,6 +229,50 @@ region_occupied(Obj, Region) :-
     boxes_overlap(Region, Box),
     !.
 
+%!  place_region(?Obj, -Kind, -WorldBox) is nondet.
+%
+%   Where Obj, once picked, may be put down: Kind `target` for the task's
+%   target region when the goal names Obj (the square inside the goal
+%   circle), then Kind `floor` for every free cell of the world bounds: a
+%   square of side twice the radius of Obj's footprint whose every point is a
+%   centre at which Obj, turned any way, lies inside the bounds and overlaps
+%   neither the goal region nor another body (the robot and Obj aside).
+%   Nothing for an object no part of which admits pick; no floor without
+%   world bounds.
+
+place_region(Obj, target, box(Cx, Cy, 0.0, Half, Half)) :-
+    scene_object(Obj),
+    goal_object(Obj),
+    once(action_type(Obj, _, pick)),
+    goal_region(Cx, Cy, Radius),
+    Half is Radius/sqrt(2).
+place_region(Obj, floor, Box) :-
+    scene_object(Obj),
+    once(action_type(Obj, _, pick)),
+    world_bounds(X0, Y0, X1, Y1),
+    body(Obj, _, size(Hx, Hy, _), _, _),
+    R is sqrt(Hx*Hx + Hy*Hy),
+    Step is 2*R,
+    goal_region(Gx, Gy, GoalRadius),
+    task_knowledge(Robot, _, _, _),
+    findall(box(X, Y, Yaw, BHx, BHy),
+            ( world_body(Other, pose(X, Y, Yaw), size(BHx, BHy, _), _, _),
+              Other \== Obj, Other \== Robot ),
+            Obstacles),
+    cell_centre(X0, X1, R, Step, Cx),
+    cell_centre(Y0, Y1, R, Step, Cy),
+    Reach = box(Cx, Cy, 0.0, Step, Step),
+    \+ box_circle_overlap(Reach, Gx, Gy, GoalRadius),
+    \+ ( member(Obstacle, Obstacles), boxes_overlap(Reach, Obstacle) ),
+    Box = box(Cx, Cy, 0.0, R, R).
+
+%   Centres of cells of side Step = 2R from Low + 2R to High - 2R: a centre
+%   anywhere in such a cell keeps a footprint of radius R inside [Low, High].
+cell_centre(Low, High, R, Step, C) :-
+    Count is floor((High - Low - 4*R)/Step + 1.0e-9),
+    between(0, Count, K),
+    C is Low + 2*R + K*Step.
+
 %!  determine_goal_region(?Obj) is nondet.
 %
 %   Obj is an object occupying the goal region at the current poses, or
@@ -194,6 +282,7 @@ determine_goal_region(Obj) :-
     (   ( var(Obj) ; Obj == null ) -> true ; scene_object_check(Obj) ),
     goal_region(Cx, Cy, Radius),
     findall(O, ( scene_object(O),
+                 \+ goal_object(O),
                  body_box(O, Box),
                  box_circle_overlap(Box, Cx, Cy, Radius) ),
             Occupants),
@@ -226,6 +315,18 @@ task_knowledge(Robot, Radius, MaxForce, MaxSpeed) :-
     ),
     required_value(Robot, maxPushForce, MaxForce),
     required_value(Robot, maxSpeed, MaxSpeed).
+
+%!  goal_object(-Obj) is semidet.
+%
+%   The object the scene's GoalState asks for (stateOfObject): then the goal
+%   is Obj resting in the goal region, not the robot reaching it. Fails for a
+%   goal of the robot.
+
+goal_object(Obj) :-
+    individual_of(Goal, 'GoalState'),
+    related(Goal, stateOfObject, O),
+    !,
+    Obj = O.
 
 scene_name(Scene) :-
     (   scene_loaded(Scene) -> true ; existence_error(scene, loaded) ).

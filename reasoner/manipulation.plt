@@ -1,5 +1,7 @@
 :- use_module(manipulation).
 :- use_module(test_world).
+:- use_module(world_state).
+:- use_module(geometry).
 
 :- begin_tests(object_classification, [setup(load_fixture)]).
 
@@ -105,3 +107,80 @@ test(task_knowledge, [R, Radius, F] == [gripper_robot, 0.5, 10.0]) :-
     task_knowledge(R, Radius, F, _).
 
 :- end_tests(manipulation_region).
+
+:- begin_tests(carrying, [setup(load_fixture), cleanup(set_fixture_world([]))]).
+
+test(gripper_of_the_robot, [P, W, D] == [2.0, 0.3, 0.3]) :-
+    gripper(P, W, D).
+test(grasp_region_adjacent_to_face, nondet) :-
+    grasp_region(crate, crate_px, box(Lx, Ly, _, Hd, Ha), box(Wx, Wy, _, _, _)),
+    abs(Lx - 0.25) < 1e-12, abs(Ly) < 1e-12,
+    abs(Hd - 0.15) < 1e-12, abs(Ha - 0.1) < 1e-12,
+    abs(Wx - 0.25) < 1e-12, abs(Wy) < 1e-12.
+test(grasp_regions_of_every_pickable_part, Parts == [crate_nx, crate_ny, crate_px, crate_py]) :-
+    findall(P, grasp_region(crate, P, _, _), Ps), msort(Ps, Parts).
+test(pushable_but_not_pickable_part, fail) :-
+    manipulation_region(trolley, trolley_py, _, _),
+    grasp_region(trolley, _, _, _).
+test(too_heavy_to_lift_but_pushable, [nondet, Pick == []]) :-
+    % 2.02 kg: 9.9 N of friction is within the 10 N push, the mass beyond the 2 kg payload
+    fixture_world(world(Bodies0, Goal, Physics)),
+    select(body(crate, Pose, Size, _, Anchored), Bodies0, Others),
+    replace_world(world([body(crate, Pose, Size, 2.02, Anchored)|Others], Goal, Physics)),
+    action_type(crate, crate_px, push),
+    findall(E, action_type(crate, E, pick), Pick).
+test(grasp_region_occupied_makes_part_invalid, Vs == [crate_nx-true, crate_ny-true, crate_px-false, crate_py-true]) :-
+    set_fixture_world([wagon-pose(0.6, 0.0, 0.0)]),
+    findall(E-V, valid_region(crate, E, V), Vs0), msort(Vs0, Vs).
+test(pickable_parts_valid_when_free, Vs == [true, true, true, true]) :-
+    set_fixture_world([]),
+    findall(V, valid_region(crate, _, V), Vs).
+test(no_place_without_bounds, fail) :-
+    set_fixture_world([]),
+    place_region(crate, _, _).
+test(no_place_for_what_cannot_be_picked, fail) :-
+    set_fixture_world_in_bounds([]),
+    place_region(trolley, _, _).
+test(floor_cells_keep_clear_of_goal_bodies_and_bounds, [Kinds, Bad] == [[floor], []]) :-
+    set_fixture_world_in_bounds([]),
+    findall(K-B, place_region(crate, K, B), Places),
+    length(Places, N), N > 100,
+    findall(K, member(K-_, Places), Ks), sort(Ks, Kinds),
+    findall(B, ( member(_-B, Places), bad_place(B) ), Bad).
+test(floor_cell_on_a_moved_body_disappears, [nondet, Free-Taken == true-false]) :-
+    set_fixture_world_in_bounds([]),
+    place_region(crate, floor, box(X, Y, _, _, _)),
+    X > 2.5, Y < -2.5,
+    ( place_region(crate, floor, box(X, Y, _, _, _)) -> Free = true ; Free = false ),
+    set_fixture_world_in_bounds([pillar-pose(X, Y, 0.0)]),
+    ( place_region(crate, floor, box(X, Y, _, _, _)) -> Taken = true ; Taken = false ).
+test(robot_goal_has_no_goal_object, fail) :-
+    goal_object(_).
+
+bad_place(box(X, Y, _, H, _)) :-
+    Reach is 2*H,
+    (   X - Reach < -4.0 ; X + Reach > 4.0 ; Y - Reach < -4.0 ; Y + Reach > 4.0
+    ;   box_circle_overlap(box(X, Y, 0.0, Reach, Reach), 0.0, 0.0, 0.5)
+    ;   world_body(Other, pose(Bx, By, Byaw), size(Hx, Hy, _), _, _),
+        Other \== crate, Other \== gripper_robot,
+        boxes_overlap(box(X, Y, 0.0, Reach, Reach), box(Bx, By, Byaw, Hx, Hy))
+    ).
+
+:- end_tests(carrying).
+
+:- begin_tests(object_goal, [setup(load_object_goal_fixture), cleanup(load_fixture)]).
+
+test(goal_names_the_object, O == crate) :-
+    goal_object(O).
+test(the_goal_object_does_not_occupy_its_goal, X == null) :-
+    set_fixture_world([]),
+    determine_goal_region(X).
+test(target_is_the_first_place_region, [nondet, K-B == target-box(0.0, 0.0, 0.0, H, H)]) :-
+    set_fixture_world_in_bounds([crate-pose(2.0, -2.0, 0.0)]),
+    place_region(crate, K, B),
+    H is 0.5/sqrt(2).
+test(others_still_occupy_the_goal, X == wagon) :-
+    set_fixture_world([crate-pose(2.0, -2.0, 0.0), wagon-pose(0.0, 0.0, 0.0)]),
+    determine_goal_region(X).
+
+:- end_tests(object_goal).

@@ -3,7 +3,8 @@
             clear_world/0,
             world_body/5,               % ?Name, ?Pose, ?HalfExtents, ?Mass, ?Anchored
             world_goal/2,               % -X, -Y
-            world_physics/2             % -Friction, -Gravity
+            world_physics/2,            % -Friction, -Gravity
+            world_bounds/4              % -Xmin, -Ymin, -Xmax, -Ymax
           ]).
 :- use_module(ontology).
 
@@ -19,10 +20,13 @@ World terms have the form
 
     world(Bodies, goal(X, Y), physics(Friction, Gravity))
 
-with Bodies a list of body(Name, pose(X, Y, Yaw), size(Hx, Hy, Hz), Mass, Anchored).
+with Bodies a list of body(Name, pose(X, Y, Yaw), size(Hx, Hy, Hz), Mass, Anchored),
+or, with the bounds of the world the planner moves in,
+
+    world(Bodies, goal(X, Y), physics(Friction, Gravity), bounds(Xmin, Ymin, Xmax, Ymax))
 */
 
-:- dynamic body_fact/5, goal_fact/2, physics_fact/2.
+:- dynamic body_fact/5, goal_fact/2, physics_fact/2, bounds_fact/4.
 
 %!  replace_world(+World) is det.
 %
@@ -34,14 +38,26 @@ with Bodies a list of body(Name, pose(X, Y, Yaw), size(Hx, Hy, Hz), Mass, Anchor
 %          scene does not describe, or a scene object missing from World.
 
 replace_world(World) :-
-    validate_world(World),
-    World = world(Bodies, goal(GX, GY), physics(Mu, G)),
-    retractall(body_fact(_, _, _, _, _)),
-    retractall(goal_fact(_, _)),
-    retractall(physics_fact(_, _)),
+    world_parts(World, Core, Bounds),
+    validate_world(Core),
+    validate_bounds(Bounds),
+    Core = world(Bodies, goal(GX, GY), physics(Mu, G)),
+    clear_world,
     forall(member(body(N, P, S, M, A), Bodies), assertz(body_fact(N, P, S, M, A))),
     assertz(goal_fact(GX, GY)),
-    assertz(physics_fact(Mu, G)).
+    assertz(physics_fact(Mu, G)),
+    (   Bounds = bounds(X0, Y0, X1, Y1) -> assertz(bounds_fact(X0, Y0, X1, Y1)) ; true ).
+
+world_parts(world(Bodies, Goal, Physics, Bounds), world(Bodies, Goal, Physics), Bounds) :- !.
+world_parts(World, World, none).
+
+validate_bounds(none) :- !.
+validate_bounds(bounds(X0, Y0, X1, Y1)) :-
+    forall(member(V, [X0, Y0, X1, Y1]), finite_number(bounds, V)),
+    X0 < X1, Y0 < Y1,
+    !.
+validate_bounds(Bounds) :-
+    domain_error(bounds(xmin_ymin_xmax_ymax_increasing), Bounds).
 
 %!  clear_world is det.
 %
@@ -50,7 +66,8 @@ replace_world(World) :-
 clear_world :-
     retractall(body_fact(_, _, _, _, _)),
     retractall(goal_fact(_, _)),
-    retractall(physics_fact(_, _)).
+    retractall(physics_fact(_, _)),
+    retractall(bounds_fact(_, _, _, _)).
 
 validate_world(World) :-
     (   World = world(Bodies, goal(GX, GY), physics(Mu, G)), is_list(Bodies)
@@ -126,6 +143,13 @@ world_goal(X, Y) :-
 
 world_physics(Mu, G) :-
     (   physics_fact(Mu, G) -> true ; no_world ).
+
+%!  world_bounds(-Xmin, -Ymin, -Xmax, -Ymax) is semidet.
+%
+%   The bounds of the current world; fails when the world was given without.
+
+world_bounds(X0, Y0, X1, Y1) :-
+    bounds_fact(X0, Y0, X1, Y1).
 
 no_world :-
     throw(error(existence_error(world_state, current),
