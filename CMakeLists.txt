@@ -22,12 +22,12 @@ catkin_python_setup()
 
 add_message_files(DIRECTORY msg FILES
   BodyFacts.msg ManipulationRegion.msg ObjectAction.msg ObjectClass.msg RegionValidity.msg PlanBody.msg PlanRegion.msg
-  ObjectEffectiveClass.msg GoalInfeasibility.msg ClearingStep.msg ManipulationStep.msg)
+  ObjectEffectiveClass.msg GoalInfeasibility.msg ClearingStep.msg ManipulationStep.msg PlaceRegion.msg)
 add_service_files(DIRECTORY srv FILES
   PrologQuery.srv PrologNextSolution.srv PrologFinish.srv
   ObjectClassification.srv ActionType.srv DetermineGoalRegion.srv ValidRegion.srv
   ManipulationRegions.srv TaskKnowledge.srv UpdateWorld.srv LoadScene.srv Plan.srv EffectiveClass.srv
-  GoalInfeasible.srv ClearingPlan.srv)
+  GoalInfeasible.srv ClearingPlan.srv GraspRegions.srv PlaceRegions.srv)
 add_action_files(DIRECTORY action FILES Plan.action)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs nav_msgs actionlib_msgs)
 
@@ -72,6 +72,7 @@ add_library(op_core
   planner_node/core/src/knowledge_propagator.cpp
   planner_node/core/src/planning_setup.cpp
   planner_node/core/src/push_guidance.cpp
+  planner_node/core/src/carry_guidance.cpp
   planner_node/core/src/plan_explanation.cpp
   planner_node/core/src/knowledge_goal.cpp
   planner_node/core/src/knowledge_control_sampler.cpp
@@ -149,7 +150,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_scene op_scene gtest_main)
   target_compile_definitions(test_scene PRIVATE SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
-  foreach(core_test test_physics test_knowledge_rules test_knowledge_instantiator test_motion_planner test_guidance
+  foreach(core_test test_physics test_knowledge_rules test_knowledge_instantiator test_motion_planner test_guidance test_carrying
                     test_push_guidance)
     catkin_add_gtest(${core_test} test/${core_test}.cpp)
     target_link_libraries(${core_test} op_core op_reasoning gtest_main)

@@ -362,6 +362,10 @@ allowed_predicate(valid_region, [3]).
 allowed_predicate(fixed_because, [2]).
 allowed_predicate(manipulation_region, [4]).
 allowed_predicate(task_knowledge, [4]).
+allowed_predicate(grasp_region, [4]).
+allowed_predicate(place_region, [3]).
+allowed_predicate(gripper, [3]).
+allowed_predicate(goal_object, [1]).
 % task-level knowledge (module task)
 allowed_predicate(effective_class, [3]).
 allowed_predicate(goal_infeasible, [2]).
@@ -378,6 +382,7 @@ allowed_predicate(scene_loaded, [1]).
 allowed_predicate(world_body, [5]).
 allowed_predicate(world_goal, [2]).
 allowed_predicate(world_physics, [2]).
+allowed_predicate(world_bounds, [4]).
 % RDF queries over K
 allowed_predicate(rdf, [3, 4]).
 allowed_predicate(rdf_has, [3, 4]).

@@ -4,7 +4,7 @@
 :- use_module(manipulation).
 :- use_module(task).
 :- use_module(ontology, [individual/2, individual_of/2, value/3, related/3, scene_loaded/1]).
-:- use_module(world_state, [world_body/5, world_goal/2, world_physics/2]).
+:- use_module(world_state, [world_body/5, world_goal/2, world_physics/2, world_bounds/4]).
 
 /** <module> The module client queries run in
 

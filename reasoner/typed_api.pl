@@ -1,5 +1,9 @@
 :- module(typed_api,
           [ region_row/7,               % ?Obj, ?Element, -Cx, -Cy, -Yaw, -Hx, -Hy
+            grasp_region_row/7,         % ?Obj, ?Element, -Cx, -Cy, -Yaw, -Hx, -Hy
+            place_region_row/7,         % ?Obj, -Kind, -Cx, -Cy, -Yaw, -Hx, -Hy
+            gripper_row/4,              % -HasGripper, -MaxPayload, -MaxGraspWidth, -GraspRegionDepth
+            goal_object_row/1,          % -Obj ('' for the robot's goal)
             infeasibility_row/3,        % ?Obj, -ReasonText, -Explanation
             clearing_step_row/13        % the steps of clearing_plan/2, in order
           ]).
@@ -18,6 +22,37 @@ C++ side reads them argument by argument.
 
 region_row(Obj, Element, Cx, Cy, Yaw, Hx, Hy) :-
     manipulation_region(Obj, Element, box(Cx, Cy, Yaw, Hx, Hy), _).
+
+%!  grasp_region_row(?Obj, ?Element, -Cx, -Cy, -Yaw, -Hx, -Hy) is nondet.
+%
+%   The grasp region of Element in the frame of Obj, flattened.
+
+grasp_region_row(Obj, Element, Cx, Cy, Yaw, Hx, Hy) :-
+    grasp_region(Obj, Element, box(Cx, Cy, Yaw, Hx, Hy), _).
+
+%!  place_region_row(?Obj, -Kind, -Cx, -Cy, -Yaw, -Hx, -Hy) is nondet.
+%
+%   A place region of Obj in the world, flattened.
+
+place_region_row(Obj, Kind, Cx, Cy, Yaw, Hx, Hy) :-
+    place_region(Obj, Kind, box(Cx, Cy, Yaw, Hx, Hy)).
+
+%!  gripper_row(-HasGripper, -MaxPayload, -MaxGraspWidth, -GraspRegionDepth) is det.
+%
+%   gripper/3, or HasGripper = false and zeros for a robot without one.
+
+gripper_row(Has, Payload, Width, Depth) :-
+    (   gripper(Payload, Width, Depth)
+    ->  Has = true
+    ;   Has = false, Payload = 0.0, Width = 0.0, Depth = 0.0
+    ).
+
+%!  goal_object_row(-Obj) is det.
+%
+%   goal_object/1, or '' when the goal is the robot's.
+
+goal_object_row(Obj) :-
+    (   goal_object(O) -> Obj = O ; Obj = '' ).
 
 %!  infeasibility_row(?Obj, -ReasonText, -Explanation) is nondet.
 %

@@ -47,22 +47,38 @@ struct PushExperiment
   }
 
   /** Propagates the controls (vx, vy) for duration from the scene's start with the robot at (x, y). */
-  ompl::base::ScopedState<> run(double x, double y, double vx, double vy, double duration)
+  ompl::base::ScopedState<> run(double x, double y, double vx, double vy, double duration,
+                                GripperCommand gripper = GripperCommand::Keep)
+  {
+    return propagate(startWithRobotAt(x, y), vx, vy, duration, gripper);
+  }
+
+  /** The scene's start with the robot at (x, y). */
+  ompl::base::ScopedState<> startWithRobotAt(double x, double y) const
   {
     auto start = setup->initialState();
     const auto robot = static_cast<unsigned int>(setup->stateSpace().positionIndex(setup->knowledge().robot));
     start[robot] = x;
     start[robot + 1] = y;
-    return propagate(start, vx, vy, duration);
+    return start;
   }
 
-  /** Propagates the controls (vx, vy) for duration from start. */
-  ompl::base::ScopedState<> propagate(const ompl::base::ScopedState<>& start, double vx, double vy, double duration)
+  /** The body held in state, if any. */
+  std::optional<size_t> held(const ompl::base::ScopedState<>& state) const
+  {
+    return setup->physics().heldIn(stateValues(state.get()));
+  }
+
+  /** Propagates the controls (vx, vy) and, with a gripper, its command for duration from start. */
+  ompl::base::ScopedState<> propagate(const ompl::base::ScopedState<>& start, double vx, double vy, double duration,
+                                      GripperCommand gripper = GripperCommand::Keep)
   {
     ompl::control::Control* control = setup->spaceInformation()->allocControl();
     double* u = control->as<ompl::control::RealVectorControlSpace::ControlType>()->values;
     u[0] = vx;
     u[1] = vy;
+    if (setup->knowledge().canPick())
+      u[2] = gripperValueOf(gripper);
     ompl::base::ScopedState<> result(setup->spaceInformation()->getStateSpace());
     setup->propagator().propagate(start.get(), control, duration, result.get());
     setup->spaceInformation()->freeControl(control);

@@ -31,7 +31,10 @@ AbstractKnowledge knowledge()
 
 InstantiatedKnowledge kappa(bool front_valid, bool rear_valid, std::vector<size_t> occupants = {kCar})
 {
-  return {{front_valid, rear_valid}, std::move(occupants)};
+  InstantiatedKnowledge result;
+  result.region_valid = {front_valid, rear_valid};
+  result.goal_occupants = std::move(occupants);
+  return result;
 }
 
 const Pose2D kCarPose{0.0, 0.0, 0.0};

@@ -113,7 +113,21 @@ void PrologReasoner::updateWorld(const WorldFacts& world)
     putFloat(physics, world.friction);
     putFloat(physics + 1, world.gravity);
     putCompound(w + 2, "physics", 2, physics);
-    putCompound(args, "world", 3, w);
+    if (!world.has_bounds)
+    {
+      putCompound(args, "world", 3, w);
+      return;
+    }
+    term_t bounds = PL_new_term_refs(4);
+    putFloat(bounds, world.x_min);
+    putFloat(bounds + 1, world.y_min);
+    putFloat(bounds + 2, world.x_max);
+    putFloat(bounds + 3, world.y_max);
+    term_t w4 = PL_new_term_refs(4);
+    for (int k = 0; k < 3; ++k)
+      built(PL_put_term(w4 + k, w + k));
+    putCompound(w4 + 3, "bounds", 4, bounds);
+    putCompound(args, "world", 4, w4);
   });
 }
 
@@ -145,6 +159,26 @@ std::vector<ManipulationRegion> PrologReasoner::manipulationRegions()
   for (const auto& row : engine_.solutions("typed_api", "region_row",
                                            {PrologArg::var(), PrologArg::var(), PrologArg::var(), PrologArg::var(),
                                             PrologArg::var(), PrologArg::var(), PrologArg::var()}))
+    result.push_back({text(row[0]), text(row[1]),
+                      {number(row[2]), number(row[3]), number(row[4]), number(row[5]), number(row[6])}});
+  return result;
+}
+
+std::vector<ManipulationRegion> PrologReasoner::graspRegions()
+{
+  std::vector<ManipulationRegion> result;
+  for (const auto& row : engine_.solutions("typed_api", "grasp_region_row", std::vector<PrologArg>(7, PrologArg::var())))
+    result.push_back({text(row[0]), text(row[1]),
+                      {number(row[2]), number(row[3]), number(row[4]), number(row[5]), number(row[6])}});
+  return result;
+}
+
+std::vector<PlaceRegion> PrologReasoner::placeRegionsOf(const std::string& object)
+{
+  std::vector<PrologArg> args(7, PrologArg::var());
+  args[0] = PrologArg::atom(object);
+  std::vector<PlaceRegion> result;
+  for (const auto& row : engine_.solutions("typed_api", "place_region_row", args))
     result.push_back({text(row[0]), text(row[1]),
                       {number(row[2]), number(row[3]), number(row[4]), number(row[5]), number(row[6])}});
   return result;
@@ -185,7 +219,23 @@ TaskKnowledge PrologReasoner::taskKnowledge()
   if (rows.empty())
     throw ReasonerError("task_knowledge/4 has no answer");
   const auto& row = rows.front();
-  return {text(row[0]), number(row[1]), number(row[2]), number(row[3])};
+  TaskKnowledge task;
+  task.robot = text(row[0]);
+  task.goal_radius = number(row[1]);
+  task.max_push_force = number(row[2]);
+  task.max_speed = number(row[3]);
+  const auto gripper = engine_.solutions("typed_api", "gripper_row", std::vector<PrologArg>(4, PrologArg::var()));
+  if (!gripper.empty() && text(gripper.front()[0]) == "true")
+  {
+    task.has_gripper = true;
+    task.max_payload = number(gripper.front()[1]);
+    task.max_grasp_width = number(gripper.front()[2]);
+    task.grasp_region_depth = number(gripper.front()[3]);
+  }
+  const auto goal = engine_.solutions("typed_api", "goal_object_row", {PrologArg::var()});
+  if (!goal.empty())
+    task.goal_object = text(goal.front()[0]);
+  return task;
 }
 
 std::vector<EffectiveClass> PrologReasoner::effectiveClasses(const std::string& object,

@@ -70,6 +70,8 @@ ReasonerServices::ReasonerServices(ros::NodeHandle& nh)
   services_.push_back(nh.advertiseService("valid_region", &ReasonerServices::validRegion, this));
   services_.push_back(nh.advertiseService("manipulation_regions", &ReasonerServices::manipulationRegions, this));
   services_.push_back(nh.advertiseService("task_knowledge", &ReasonerServices::taskKnowledge, this));
+  services_.push_back(nh.advertiseService("grasp_regions", &ReasonerServices::graspRegions, this));
+  services_.push_back(nh.advertiseService("place_regions", &ReasonerServices::placeRegions, this));
   services_.push_back(nh.advertiseService("effective_class", &ReasonerServices::effectiveClass, this));
   services_.push_back(nh.advertiseService("goal_infeasible", &ReasonerServices::goalInfeasible, this));
   services_.push_back(nh.advertiseService("clearing_plan", &ReasonerServices::clearingPlan, this));
@@ -305,6 +307,44 @@ bool ReasonerServices::manipulationRegions(ManipulationRegions::Request&, Manipu
   });
 }
 
+bool ReasonerServices::graspRegions(GraspRegions::Request&, GraspRegions::Response& res)
+{
+  return answer(res, "grasp_regions", [&] {
+    for (const auto& r : reasoner_->graspRegions())
+    {
+      ManipulationRegion m;
+      m.object = r.object;
+      m.element = r.element;
+      m.cx = r.local.cx;
+      m.cy = r.local.cy;
+      m.yaw = r.local.yaw;
+      m.hx = r.local.hx;
+      m.hy = r.local.hy;
+      res.regions.push_back(m);
+    }
+  });
+}
+
+bool ReasonerServices::placeRegions(PlaceRegions::Request& req, PlaceRegions::Response& res)
+{
+  return answer(res, "place_regions", [&] {
+    if (req.object.empty())
+      throw ReasonerError("place_regions: the request names no object");
+    for (const auto& r : reasoner_->placeRegionsOf(req.object))
+    {
+      PlaceRegion m;
+      m.object = r.object;
+      m.kind = r.kind;
+      m.cx = r.box.cx;
+      m.cy = r.box.cy;
+      m.yaw = r.box.yaw;
+      m.hx = r.box.hx;
+      m.hy = r.box.hy;
+      res.regions.push_back(m);
+    }
+  });
+}
+
 bool ReasonerServices::taskKnowledge(TaskKnowledge::Request&, TaskKnowledge::Response& res)
 {
   return answer(res, "task_knowledge", [&] {
@@ -313,6 +353,11 @@ bool ReasonerServices::taskKnowledge(TaskKnowledge::Request&, TaskKnowledge::Res
     res.goal_radius = task.goal_radius;
     res.max_push_force = task.max_push_force;
     res.max_speed = task.max_speed;
+    res.has_gripper = task.has_gripper;
+    res.max_payload = task.max_payload;
+    res.max_grasp_width = task.max_grasp_width;
+    res.grasp_region_depth = task.grasp_region_depth;
+    res.goal_object = task.goal_object;
   });
 }
 
@@ -324,6 +369,11 @@ bool ReasonerServices::updateWorld(UpdateWorld::Request& req, UpdateWorld::Respo
     world.goal_y = req.goal_y;
     world.friction = req.friction;
     world.gravity = req.gravity;
+    world.has_bounds = req.has_bounds != 0;
+    world.x_min = req.x_min;
+    world.y_min = req.y_min;
+    world.x_max = req.x_max;
+    world.y_max = req.y_max;
     for (const auto& b : req.bodies)
       world.bodies.push_back({b.name, b.x, b.y, b.yaw, b.half_x, b.half_y, b.half_z, b.mass, b.anchored != 0});
     reasoner_->updateWorld(world);

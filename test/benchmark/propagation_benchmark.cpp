@@ -26,6 +26,7 @@ class AllowEverything : public ContactPolicy
 {
 public:
   bool allowed(size_t, const PhysicsWorld&) const override { return true; }
+  bool heldMayTouch(size_t) const override { return true; }
 };
 
 constexpr int kRounds = 5;

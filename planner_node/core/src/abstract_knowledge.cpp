@@ -1,5 +1,7 @@
 #include "ontological_planner/abstract_knowledge.h"
 
+#include <cmath>
+
 namespace ontological_planner::core
 {
 BodyClass bodyClassNamed(const std::string& name)
@@ -33,6 +35,15 @@ std::vector<size_t> AbstractKnowledge::regionsOf(size_t body) const
   return result;
 }
 
+std::vector<size_t> AbstractKnowledge::graspRegionsOf(size_t body) const
+{
+  std::vector<size_t> result;
+  for (size_t r = 0; r < grasp_regions.size(); ++r)
+    if (grasp_regions[r].body == body)
+      result.push_back(r);
+  return result;
+}
+
 AbstractKnowledge formulateOntology(Reasoner& reasoner, const Scene& scene)
 {
   reasoner.loadScene(scene.owl_file);
@@ -51,6 +62,22 @@ AbstractKnowledge formulateOntology(Reasoner& reasoner, const Scene& scene)
   }
   for (const auto& r : reasoner.manipulationRegions())
     k.regions.push_back({indexOf(scene, r.object, "object"), r.element, r.local});
+  if (k.task.has_gripper)
+    for (const auto& r : reasoner.graspRegions())
+      k.grasp_regions.push_back({indexOf(scene, r.object, "object"), r.element, r.local});
+  // the scene says where the goal is, the OWL what it asks for: they must ask for the same
+  const std::string& scene_file = scene.file;
+  if (k.task.goal_object != scene.goal_object)
+    throw SceneError(scene_file + ": goal.object: the scene asks for '" + scene.goal_object + "', the GoalState of " +
+                     scene.owl_file + " for '" + k.task.goal_object + "' (stateOfObject; empty: the robot's goal)");
+  if (!scene.goal_object.empty())
+  {
+    if (std::abs(scene.goal_object_radius - k.task.goal_radius) > 1e-9)
+      throw SceneError(scene_file + ": goal.radius " + std::to_string(scene.goal_object_radius) +
+                       " differs from the regionRadius " + std::to_string(k.task.goal_radius) + " of the GoalRegion in " +
+                       scene.owl_file);
+    k.goal_object = indexOf(scene, scene.goal_object, "goal object");
+  }
   return k;
 }
 

@@ -14,25 +14,33 @@ KnowledgeControlSampler::KnowledgeControlSampler(const ompl::control::ControlSpa
   , max_speed_(max_speed)
   , heading_bias_(heading_bias)
   , heading_spread_(heading_spread)
+  , gripper_(space->getDimension() > 2)
 {
+}
+
+void KnowledgeControlSampler::sampleVelocity(ompl::control::Control* control)
+{
+  uniform_->sample(control);
+  if (gripper_)
+    control->as<ompl::control::RealVectorControlSpace::ControlType>()->values[2] = gripperValueOf(GripperCommand::Keep);
 }
 
 void KnowledgeControlSampler::sample(ompl::control::Control* control)
 {
-  uniform_->sample(control);
+  sampleVelocity(control);
 }
 
 void KnowledgeControlSampler::sample(ompl::control::Control* control, const ompl::base::State* state)
 {
   if (!(rng_.uniform01() < heading_bias_))
   {
-    uniform_->sample(control);
+    sampleVelocity(control);
     return;
   }
   const auto heading = goal_.heading(state);
   if (!heading)
   {
-    uniform_->sample(control);
+    sampleVelocity(control);
     return;
   }
   const double turn = rng_.uniformReal(-heading_spread_, heading_spread_);
@@ -41,6 +49,8 @@ void KnowledgeControlSampler::sample(ompl::control::Control* control, const ompl
   double* u = control->as<ompl::control::RealVectorControlSpace::ControlType>()->values;
   u[0] = speed * (c * (*heading)[0] - s * (*heading)[1]);
   u[1] = speed * (s * (*heading)[0] + c * (*heading)[1]);
+  if (gripper_)
+    u[2] = gripperValueOf(goal_.gripperCommand(state));
 }
 
 void KnowledgeControlSampler::sampleNext(ompl::control::Control* control, const ompl::control::Control*)

@@ -13,7 +13,7 @@ KnowledgeInstantiator::KnowledgeInstantiator(Reasoner& reasoner, const Scene& sc
     body_boxes_local_.push_back(body.footprint());
 }
 
-std::string KnowledgeInstantiator::situation(const std::vector<Pose2D>& poses) const
+std::string KnowledgeInstantiator::situation(const std::vector<Pose2D>& poses, std::optional<size_t> held) const
 {
   box_poses_.resize(poses.size(), Pose2D{std::nan(""), 0.0, 0.0});
   world_boxes_.resize(poses.size());
@@ -34,9 +34,17 @@ std::string KnowledgeInstantiator::situation(const std::vector<Pose2D>& poses) c
     for (size_t b = 0; b < poses.size(); ++b)
       key.push_back(b != region.body && b != knowledge_.robot && boxesOverlap(world, boxes[b]) ? '1' : '0');
   }
+  for (const auto& region : knowledge_.grasp_regions)
+  {
+    const PlanarBox world = toWorld(poses[region.body], region.local);
+    for (size_t b = 0; b < poses.size(); ++b)
+      key.push_back(b != region.body && b != knowledge_.robot && boxesOverlap(world, boxes[b]) ? '1' : '0');
+  }
   const double r = knowledge_.task.goal_radius;
   for (size_t b = 0; b < poses.size(); ++b)
     key.push_back(b != knowledge_.robot && boxCircleOverlap(boxes[b], scene_.goal_x, scene_.goal_y, r) ? '1' : '0');
+  if (knowledge_.canPick())
+    key += held ? std::to_string(*held) : std::string("-");
   return key;
 }
 
@@ -57,23 +65,24 @@ private:
 };
 }  // namespace
 
-std::shared_ptr<const InstantiatedKnowledge> KnowledgeInstantiator::instantiate(const std::vector<Pose2D>& poses)
+std::shared_ptr<const InstantiatedKnowledge> KnowledgeInstantiator::instantiate(const std::vector<Pose2D>& poses,
+                                                                                std::optional<size_t> held)
 {
   const ScopeTimer timer(statistics_.seconds);
   ++statistics_.instantiations;
-  const std::string key = situation(poses);
+  const std::string key = situation(poses, held);
   const auto hit = cache_.find(key);
   if (hit != cache_.end() && mode_ == Mode::Cached)
   {
     ++statistics_.cache_hits;
     return hit->second;
   }
-  auto answer = askReasoner(poses);
+  auto answer = askReasoner(poses, held);
   if (hit != cache_.end())
   {
     ++statistics_.cache_hits;
     if (hit->second->region_valid != answer->region_valid || hit->second->goal_occupants != answer->goal_occupants ||
-        hit->second->effective_class != answer->effective_class)
+        hit->second->effective_class != answer->effective_class || hit->second->grasp_valid != answer->grasp_valid)
       ++statistics_.mismatches;
     return answer;
   }
@@ -110,7 +119,21 @@ std::vector<PlannedPush> KnowledgeInstantiator::plannedPushes(const std::vector<
   return plan;
 }
 
-std::shared_ptr<InstantiatedKnowledge> KnowledgeInstantiator::askReasoner(const std::vector<Pose2D>& poses)
+std::optional<size_t> KnowledgeInstantiator::bodyToCarry(const InstantiatedKnowledge& kappa,
+                                                         std::optional<size_t> held) const
+{
+  if (held)
+    return held;
+  if (knowledge_.goal_object)
+    return knowledge_.graspRegionsOf(*knowledge_.goal_object).empty() ? std::nullopt : knowledge_.goal_object;
+  for (const size_t occupant : kappa.goal_occupants)
+    if (!knowledge_.graspRegionsOf(occupant).empty())
+      return occupant;
+  return std::nullopt;
+}
+
+std::shared_ptr<InstantiatedKnowledge> KnowledgeInstantiator::askReasoner(const std::vector<Pose2D>& poses,
+                                                                         std::optional<size_t> held)
 {
   ++statistics_.reasoner_queries;
   std::unique_lock<std::mutex> lock;
@@ -145,6 +168,27 @@ std::shared_ptr<InstantiatedKnowledge> KnowledgeInstantiator::askReasoner(const 
         kappa->goal_occupants.push_back(b);
   if (!kappa->goal_occupants.empty())
     kappa->clearing_plan = plannedPushes(reasoner_.clearingPlan());
+  if (!knowledge_.canPick())
+    return kappa;
+  kappa->grasp_valid.assign(knowledge_.grasp_regions.size(), false);
+  std::vector<bool> asked(scene_.bodies.size(), false);
+  for (const auto& region : knowledge_.grasp_regions)
+  {
+    if (asked[region.body])
+      continue;
+    asked[region.body] = true;
+    for (const auto& answer : reasoner_.validRegionsOf(scene_.bodies[region.body].name))
+      for (const size_t r : knowledge_.graspRegionsOf(region.body))
+        if (knowledge_.grasp_regions[r].element == answer.element)
+          kappa->grasp_valid[r] = answer.valid;
+  }
+  kappa->carried = bodyToCarry(*kappa, held);
+  if (kappa->carried)
+    for (const auto& place : reasoner_.placeRegionsOf(scene_.bodies[*kappa->carried].name))
+    {
+      kappa->target_first = kappa->target_first || (kappa->place_regions.empty() && place.kind == "target");
+      kappa->place_regions.push_back(place.box);
+    }
   return kappa;
 }
 

@@ -12,6 +12,11 @@ bool KnowledgeContactPolicy::allowed(size_t body, const PhysicsWorld& world) con
   return collisionable(knowledge_, kappa_, body, world.currentPose(body), robot.x, robot.y);
 }
 
+bool KnowledgeContactPolicy::heldMayTouch(size_t body) const
+{
+  return effectiveClass(knowledge_, kappa_, body) != BodyClass::Fixed;
+}
+
 bool BaselineContactPolicy::allowed(size_t body, const PhysicsWorld&) const
 {
   return !scene_.bodies[body].anchored;
@@ -34,7 +39,31 @@ std::shared_ptr<const InstantiatedKnowledge> KnowledgePropagator::knowledgeOf(co
   if (!instantiator_)
     return nullptr;
   physics_.poses(stateValues(state), poses_);
-  return instantiator_->instantiate(poses_);
+  return instantiator_->instantiate(poses_, physics_.heldIn(stateValues(state)));
+}
+
+bool KnowledgePropagator::useGripper(GripperCommand command, const InstantiatedKnowledge* kappa) const
+{
+  if (command == GripperCommand::Grasp && !physics_.held())
+  {
+    const auto body = physics_.graspableBody();
+    if (kappa)
+    {
+      const Pose2D robot = physics_.currentPose(knowledge_.robot);
+      if (!body || !graspAllowed(knowledge_, *kappa, *body, physics_.currentPose(*body), robot.x, robot.y))
+        return false;
+    }
+    if (body)
+      physics_.grasp(*body);
+  }
+  else if (command == GripperCommand::Release && physics_.held())
+  {
+    const Pose2D held = physics_.currentPose(*physics_.held());
+    if (kappa && !placeAllowed(*kappa, *physics_.held(), held.x, held.y))
+      return false;
+    physics_.release();
+  }
+  return true;
 }
 
 void KnowledgePropagator::propagate(const ompl::base::State* state, const ompl::control::Control* control,
@@ -46,7 +75,10 @@ void KnowledgePropagator::propagate(const ompl::base::State* state, const ompl::
   physics_.writeState(from);
   const auto steps = static_cast<int>(std::lround(duration / physics_.timeStep()));
   bool valid = true;
-  if (const auto kappa = knowledgeOf(state))
+  const auto kappa = knowledgeOf(state);
+  if (physics_.hasGripper())
+    valid = useGripper(gripperCommandOf(u[2]), kappa.get());
+  if (kappa)
   {
     const KnowledgeContactPolicy policy(knowledge_, *kappa);
     for (int i = 0; i < steps && valid; ++i)

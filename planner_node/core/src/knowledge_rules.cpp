@@ -40,6 +40,26 @@ bool collisionable(const AbstractKnowledge& k, const InstantiatedKnowledge& kapp
   return false;
 }
 
+bool graspAllowed(const AbstractKnowledge& k, const InstantiatedKnowledge& kappa, size_t body, const Pose2D& body_pose,
+                  double robot_x, double robot_y)
+{
+  for (const size_t r : k.graspRegionsOf(body))
+    if (r < kappa.grasp_valid.size() && kappa.grasp_valid[r] &&
+        pointInBox(robot_x, robot_y, toWorld(body_pose, k.grasp_regions[r].local)))
+      return true;
+  return false;
+}
+
+bool placeAllowed(const InstantiatedKnowledge& kappa, size_t body, double x, double y)
+{
+  if (kappa.carried != body)
+    return false;
+  for (const auto& region : kappa.place_regions)
+    if (pointInBox(x, y, region))
+      return true;
+  return false;
+}
+
 std::optional<size_t> constrainedGoalOccupant(const AbstractKnowledge& k, const InstantiatedKnowledge& kappa)
 {
   for (const size_t body : kappa.goal_occupants)

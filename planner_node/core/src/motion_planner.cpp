@@ -391,13 +391,16 @@ std::string MotionPlanner::resimulate(const PlanRequest& request, const Abstract
   result.trajectory = {poses};
   result.region_validity.clear();
   result.manipulation_steps.clear();
+  result.held.clear();
   const auto describeSample = [&] {  // as knowledge sees the sample (the baseline: the start's validity)
     const auto kappa = fresh.propagator().knowledgeOf(state.get());
     std::vector<bool> valid;
     for (size_t r = 0; r < result.start_regions.size(); ++r)
       valid.push_back(kappa ? regionValid(*kappa, r) : result.start_regions[r].valid);
     result.region_validity.push_back(valid);
-    result.manipulation_steps.push_back(goal.guidance().manipulationStep(poses, kappa.get()));
+    result.manipulation_steps.push_back(goal.manipulationStep(state.get()));
+    const auto held = fresh.physics().heldIn(stateValues(state.get()));
+    result.held.push_back(held ? static_cast<int>(*held) : -1);
   };
   describeSample();
   double t = 0.0;

@@ -71,15 +71,42 @@ double quaternionYaw(const double* q)
 }
 }  // namespace
 
+GripperCommand gripperCommandOf(double value)
+{
+  if (value > 1.0 / 3.0)
+    return GripperCommand::Grasp;
+  if (value < -1.0 / 3.0)
+    return GripperCommand::Release;
+  return GripperCommand::Keep;
+}
+
+double gripperValueOf(GripperCommand command)
+{
+  switch (command)
+  {
+    case GripperCommand::Grasp:
+      return 2.0 / 3.0;
+    case GripperCommand::Release:
+      return -2.0 / 3.0;
+    case GripperCommand::Keep:
+      break;
+  }
+  return 0.0;
+}
+
 PhysicsWorld::PhysicsWorld(const Scene& scene, const AbstractKnowledge& knowledge)
   : scene_(scene)
   , robot_(knowledge.robot)
   , step_(scene.physics.step)
   , cfm_(scene.physics.cfm)
   , erp_(scene.physics.erp)
+  , has_gripper_(knowledge.canPick())
+  , max_payload_(knowledge.task.max_payload)
+  , max_grasp_width_(knowledge.task.max_grasp_width)
 {
   createWorld();
   offset_.assign(scene.bodies.size(), -1);
+  floor_joints_.assign(scene.bodies.size(), nullptr);
   for (const auto& body : scene.bodies)
     footprints_.push_back(body.footprint());
   written_.resize(scene.bodies.size());
@@ -163,6 +190,7 @@ void PhysicsWorld::constrainToSlide(size_t i, dBodyID body, const RegionModel& p
   dJointSetSliderAxis(slider, std::cos(axis), std::sin(axis), 0.0);
   dJointSetSliderParam(slider, dParamVel, 0.0);
   dJointSetSliderParam(slider, dParamFMax, slideForce(i));
+  floor_joints_[i] = slider;
 }
 
 void PhysicsWorld::driveRobot(dBodyID body, double max_push_force)
@@ -187,6 +215,7 @@ void PhysicsWorld::letSlideFreely(size_t i, dBodyID body)
   dJointSetPlane2DXParam(plane, dParamFMax, slide_force);
   dJointSetPlane2DYParam(plane, dParamFMax, slide_force);
   dJointSetPlane2DAngleParam(plane, dParamFMax, slide_force * 0.5 * std::min(hx, hy));
+  floor_joints_[i] = plane;
 }
 
 PhysicsWorld::~PhysicsWorld()
@@ -236,6 +265,8 @@ void PhysicsWorld::writeState(const double* state)
     dBodySetAngularVel(b, s[10], s[11], s[12]);
   }
   time_ = state[stateDimension() - 1];
+  if (has_gripper_)
+    hold(heldIn(state));
   dRandSetSeed(0);  // QuickStep reorders constraints with this thread's random numbers: same state, same future
   settle();
 }
@@ -264,7 +295,7 @@ void PhysicsWorld::settle()
     dBodyID b = bodies_[i];
     const dReal* v = dBodyGetLinearVel(b);
     const dReal* w = dBodyGetAngularVel(b);
-    bool at_rest = i != robot_;
+    bool at_rest = i != robot_ && held_ != i;
     for (int k = 0; k < 3 && at_rest; ++k)
       at_rest = std::abs(v[k]) <= kRestSpeed && std::abs(w[k]) <= kRestSpeed;
     if (!at_rest)
@@ -330,7 +361,79 @@ void PhysicsWorld::readState(double* state) const
     for (int k = 0; k < 4; ++k)
       s[3 + k] = q[k];
   }
+  if (has_gripper_)
+    state[13 * dynamic_.size()] = held_ ? static_cast<double>(*held_ + 1) : 0.0;
   state[stateDimension() - 1] = time_;
+}
+
+std::optional<size_t> PhysicsWorld::heldIn(const double* state) const
+{
+  if (!has_gripper_ || state[13 * dynamic_.size()] < 0.5)
+    return std::nullopt;
+  return static_cast<size_t>(std::lround(state[13 * dynamic_.size()])) - 1;
+}
+
+void PhysicsWorld::hold(std::optional<size_t> body)
+{
+  if (held_ != body)
+  {
+    if (held_)
+    {
+      dJointDestroy(grip_);
+      grip_ = nullptr;
+      dJointEnable(floor_joints_[*held_]);  // on the floor again: friction brakes it, its slider holds it
+    }
+    held_ = body;
+    if (!held_)
+      return;
+    dJointDisable(floor_joints_[*held_]);  // lifted: no floor friction, no slider
+    grip_ = dJointCreateFixed(world_, nullptr);
+    dJointAttach(grip_, bodies_[robot_], bodies_[*held_]);
+    asleep_[*held_] = 0;
+    dBodyEnable(bodies_[*held_]);
+    if (!dSpaceQuery(space_, geoms_[*held_]))
+      dSpaceAdd(space_, geoms_[*held_]);
+  }
+  if (held_)
+    dJointSetFixed(grip_);  // the grip as the bodies stand now (a state may hold the body another way)
+}
+
+std::optional<size_t> PhysicsWorld::graspableBody() const
+{
+  if (!has_gripper_ || held_)
+    return std::nullopt;
+  const Pose2D robot = currentPose(robot_);
+  PlanarBox reach = toWorld(robot, footprints_[robot_]);
+  reach.hx += kGraspReach;
+  reach.hy += kGraspReach;
+  std::optional<size_t> nearest;
+  double nearest_distance = 0.0;
+  for (const size_t i : dynamic_)
+  {
+    if (i == robot_ || scene_.bodies[i].mass > max_payload_ ||
+        2.0 * std::min(footprints_[i].hx, footprints_[i].hy) > max_grasp_width_)
+      continue;
+    const Pose2D pose = currentPose(i);
+    if (!boxesOverlap(reach, toWorld(pose, footprints_[i])))
+      continue;
+    const double distance = std::hypot(pose.x - robot.x, pose.y - robot.y);
+    if (!nearest || distance < nearest_distance)
+    {
+      nearest = i;
+      nearest_distance = distance;
+    }
+  }
+  return nearest;
+}
+
+void PhysicsWorld::grasp(size_t body)
+{
+  hold(body);
+}
+
+void PhysicsWorld::release()
+{
+  hold(std::nullopt);
 }
 
 void PhysicsWorld::poses(const double* state, std::vector<Pose2D>& out) const
@@ -399,10 +502,17 @@ void PhysicsWorld::collide(dGeomID a, dGeomID b)
     return;
   const auto index_a = reinterpret_cast<size_t>(dGeomGetData(a));
   const auto index_b = reinterpret_cast<size_t>(dGeomGetData(b));
+  if (held_ && (index_a == robot_ || index_b == robot_) && (index_a == *held_ || index_b == *held_))
+    return;  // the robot and the body it holds are one
   if (index_a == robot_ || index_b == robot_)
   {
     const size_t other = index_a == robot_ ? index_b : index_a;
     if (!policy_->allowed(other, *this))
+      forbidden_contact_ = true;
+  }
+  else if (held_ && (index_a == *held_ || index_b == *held_))
+  {
+    if (!policy_->heldMayTouch(index_a == *held_ ? index_b : index_a))
       forbidden_contact_ = true;
   }
   for (int k = 0; k < n; ++k)

@@ -42,6 +42,55 @@ std::string reasonFor(const Scene& scene, const AbstractKnowledge& k, const Plan
     reason += "; " + result.manipulation_steps[sample];
   return reason;
 }
+
+bool heldAt(const PlanResult& result, size_t sample, size_t body)
+{
+  return sample < result.held.size() && result.held[sample] == static_cast<int>(body);
+}
+
+/** The grasp region of body the robot is in at poses ("" when none). */
+std::string graspElement(const AbstractKnowledge& k, const std::vector<Pose2D>& poses, size_t body)
+{
+  const Pose2D& robot = poses[k.robot];
+  for (const size_t r : k.graspRegionsOf(body))
+    if (pointInBox(robot.x, robot.y, toWorld(poses[body], k.grasp_regions[r].local)))
+      return k.grasp_regions[r].element;
+  return "";
+}
+
+/** A pick (and its place, when the body is put down again) for every stretch of samples holding a body. */
+void explainCarries(const Scene& scene, const AbstractKnowledge& k, const PlanResult& result, bool with_knowledge,
+                    std::vector<ExplainedStep>& steps)
+{
+  for (size_t i = 1; i < result.held.size(); ++i)
+  {
+    if (result.held[i] < 0 || result.held[i] == result.held[i - 1])
+      continue;
+    const auto body = static_cast<size_t>(result.held[i]);
+    size_t end = i;
+    while (end + 1 < result.held.size() && heldAt(result, end + 1, body))
+      ++end;
+    ExplainedStep pick;
+    pick.action = "pick";
+    pick.body = scene.bodies[body].name;
+    pick.element = graspElement(k, result.trajectory[i - 1], body);
+    pick.t_start = result.times[i - 1];
+    pick.t_end = result.times[end];
+    pick.displacement = distance(result.trajectory[i - 1][body], result.trajectory[end][body]);
+    pick.reason = !with_knowledge ? "no knowledge"
+                                  : "grasp_region(" + pick.body + ", " + pick.element + ") valid; " +
+                                        result.manipulation_steps[i - 1];
+    steps.push_back(pick);
+    if (end + 1 >= result.held.size())
+      continue;  // still held at the end
+    ExplainedStep place;
+    place.action = "place";
+    place.body = pick.body;
+    place.t_start = place.t_end = result.times[end + 1];
+    place.reason = !with_knowledge ? "no knowledge" : "place_region: " + result.manipulation_steps[end];
+    steps.push_back(place);
+  }
+}
 }  // namespace
 
 std::vector<ExplainedStep> explainSteps(const Scene& scene, const AbstractKnowledge& knowledge,
@@ -60,8 +109,9 @@ std::vector<ExplainedStep> explainSteps(const Scene& scene, const AbstractKnowle
     std::optional<Stretch> open;
     for (size_t i = 1; i < trajectory.size(); ++i)
     {
-      if (distance(trajectory[i - 1][body], trajectory[i][body]) <= kStillBetweenSamples)
-        continue;
+      if (distance(trajectory[i - 1][body], trajectory[i][body]) <= kStillBetweenSamples || heldAt(result, i, body) ||
+          heldAt(result, i - 1, body))
+        continue;  // still, or carried (explainCarries)
       if (open && i - open->last <= kPauseSamples)
         open->last = i;
       else
@@ -76,6 +126,7 @@ std::vector<ExplainedStep> explainSteps(const Scene& scene, const AbstractKnowle
   }
   std::sort(stretches.begin(), stretches.end(), [](const Stretch& a, const Stretch& b) { return a.first < b.first; });
   std::vector<ExplainedStep> steps;
+  explainCarries(scene, knowledge, result, with_knowledge, steps);  // first: a release comes before the slide it starts
   for (const auto& s : stretches)
   {
     const double moved = distance(trajectory[s.first][s.body], trajectory[s.last][s.body]);
@@ -94,6 +145,8 @@ std::vector<ExplainedStep> explainSteps(const Scene& scene, const AbstractKnowle
     step.reason = with_knowledge ? reasonFor(scene, knowledge, result, s.body, region, s.first) : "no knowledge";
     steps.push_back(step);
   }
+  std::stable_sort(steps.begin(), steps.end(),
+                   [](const ExplainedStep& a, const ExplainedStep& b) { return a.t_start < b.t_start; });
   return steps;
 }
 

@@ -1,4 +1,5 @@
 #include "ontological_planner/planning_setup.h"
+#include "ontological_planner/carry_guidance.h"
 #include "ontological_planner/push_guidance.h"
 
 #include "ontological_planner/knowledge_rules.h"
@@ -27,7 +28,16 @@ PlanningSetup::PlanningSetup(const Scene& scene, Reasoner& reasoner, const Plann
     std::vector<Pose2D> poses;
     physics_->poses(physics_->initialState().data(), poses);
     const auto kappa = instantiator_->instantiate(poses);
-    if (PushGuidance(scene, knowledge_).plannedStep(poses, *kappa))  // the clearing plan's bodies, each its way
+    const PushGuidance push_guidance(scene, knowledge_);
+    const auto carry = CarryGuidance(scene, knowledge_, push_guidance).carry(poses, std::nullopt, *kappa);
+    if (carry)  // the body to carry, towards its place
+    {
+      const Pose2D& body = poses[carry->body];
+      const double dx = carry->place.cx - body.x, dy = carry->place.cy - body.y, length = std::hypot(dx, dy);
+      if (length > 1e-9)
+        pushed.push_back({carry->body, body, dx / length, dy / length});
+    }
+    else if (push_guidance.plannedStep(poses, *kappa))  // the clearing plan's bodies, each its way
     {
       for (const auto& step : kappa->clearing_plan)
       {
@@ -41,10 +51,17 @@ PlanningSetup::PlanningSetup(const Scene& scene, Reasoner& reasoner, const Plann
   }
   space_ = std::make_shared<WorldStateSpace>(*physics_, scene, knowledge_.task.max_speed, options.parameters.projection_cell,
                                              pushed);
-  auto controls = std::make_shared<ompl::control::RealVectorControlSpace>(space_, 2);
-  ompl::base::RealVectorBounds bounds(2);
+  // planar velocity, and with a gripper its command (gripperCommandOf: thirds of [-1, 1])
+  const unsigned int control_dimension = knowledge_.canPick() ? 3 : 2;
+  auto controls = std::make_shared<ompl::control::RealVectorControlSpace>(space_, control_dimension);
+  ompl::base::RealVectorBounds bounds(control_dimension);
   bounds.setLow(-knowledge_.task.max_speed);
   bounds.setHigh(knowledge_.task.max_speed);
+  if (knowledge_.canPick())
+  {
+    bounds.setLow(2, -1.0);
+    bounds.setHigh(2, 1.0);
+  }
   controls->setBounds(bounds);
   setup_ = std::make_unique<ompl::control::SimpleSetup>(controls);
   const auto& si = setup_->getSpaceInformation();

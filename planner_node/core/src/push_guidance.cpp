@@ -162,6 +162,12 @@ double PushGuidance::goalDistance(const std::vector<Pose2D>& poses, const Instan
   return choice->cost;
 }
 
+bool PushGuidance::pushClearsGoal(const std::vector<Pose2D>& poses, const InstantiatedKnowledge& kappa) const
+{
+  const auto choice = ruleSevenPush(poses, kappa);
+  return choice && !pushObstructed(poses, kappa, choice->region);
+}
+
 std::array<double, 2> PushGuidance::detourAround(const Pose2D& body, const PlanarBox& footprint, const Pose2D& robot,
                                                  double target_x, double target_y) const
 {

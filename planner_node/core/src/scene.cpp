@@ -3,6 +3,7 @@
 #include <urdf_parser/urdf_parser.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iterator>
@@ -184,6 +185,11 @@ WorldFacts Scene::initialWorldFacts() const
   facts.goal_y = goal_y;
   facts.friction = physics.friction;
   facts.gravity = physics.gravity;
+  facts.has_bounds = true;
+  facts.x_min = x_min;
+  facts.y_min = y_min;
+  facts.x_max = x_max;
+  facts.y_max = y_max;
   return facts;
 }
 
@@ -249,13 +255,26 @@ void readPhysics(const YAML::Node& root, const std::string& file, Scene& scene)
 
 void readGoal(const YAML::Node& root, const std::string& file, Scene& scene)
 {
-  const auto goal = required<std::vector<double>>(root, "goal", file, "scene");
+  const YAML::Node node = root["goal"];
+  std::vector<double> goal;
+  std::string key = "goal";
+  if (node && node.IsMap())  // an object at a target: {object: crate_1, position: [x, y], radius: r}
+  {
+    scene.goal_object = required<std::string>(node, "object", file, "goal");
+    goal = required<std::vector<double>>(node, "position", file, "goal");
+    key = "goal.position";
+    scene.goal_object_radius = required<double>(node, "radius", file, "goal");
+    if (!std::isfinite(scene.goal_object_radius) || !(scene.goal_object_radius > 0))
+      fail(file, "goal.radius", "must be a positive number");
+  }
+  else
+    goal = required<std::vector<double>>(root, "goal", file, "scene");
   if (goal.size() != 2 || !allFinite(goal))
-    fail(file, "goal", "must be [x, y] of finite numbers");
+    fail(file, key, "must be [x, y] of finite numbers");
   scene.goal_x = goal[0];
   scene.goal_y = goal[1];
   if (!inBounds(scene, scene.goal_x, scene.goal_y))
-    fail(file, "goal", "outside the world bounds");
+    fail(file, key, "outside the world bounds");
 }
 
 void readBodies(const YAML::Node& root, const std::string& file, Scene& scene)
@@ -286,6 +305,7 @@ Scene loadScene(const std::string& file)
 {
   const YAML::Node root = readYaml(file);
   Scene scene;
+  scene.file = file;
   scene.directory = directoryOf(file);
   scene.name = required<std::string>(root, "name", file, "scene");
   scene.owl_file = scene.directory + "/" + required<std::string>(root, "ontology", file, "scene");
@@ -295,6 +315,15 @@ Scene loadScene(const std::string& file)
   readPhysics(root, file, scene);
   readGoal(root, file, scene);
   readBodies(root, file, scene);
+  if (!scene.goal_object.empty())
+  {
+    const auto it = std::find_if(scene.bodies.begin(), scene.bodies.end(),
+                                 [&](const BodyModel& b) { return b.name == scene.goal_object; });
+    if (it == scene.bodies.end())
+      fail(file, "goal.object", "'" + scene.goal_object + "' is not a body of the scene");
+    if (it->anchored)
+      fail(file, "goal.object", "'" + scene.goal_object + "' is anchored: it can never be moved to the target");
+  }
   for (const auto& body : scene.bodies)  // the robot could never stand on it (the radius is K's: the reasoner's)
     if (body.anchored && pointInBox(scene.goal_x, scene.goal_y, toWorld({body.x, body.y, body.yaw}, body.footprint())))
       fail(file, "goal", "inside the anchored body '" + body.name + "'");

@@ -135,6 +135,11 @@ WorldStateSpace::WorldStateSpace(const PhysicsWorld& physics, const Scene& scene
   }
   bounds.setLow(flag_ - 1, 0.0);
   bounds.setHigh(flag_ - 1, 1e9);
+  if (physics.hasGripper())  // the held body's index + 1
+  {
+    bounds.setLow(flag_ - 2, 0.0);
+    bounds.setHigh(flag_ - 2, static_cast<double>(scene.bodies.size()));
+  }
   bounds.setLow(flag_, 0.0);
   bounds.setHigh(flag_, 1.0);
   setBounds(bounds);

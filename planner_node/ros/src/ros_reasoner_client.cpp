@@ -3,7 +3,9 @@
 #include <ontological_planner/ActionType.h>
 #include <ontological_planner/DetermineGoalRegion.h>
 #include <ontological_planner/LoadScene.h>
+#include <ontological_planner/GraspRegions.h>
 #include <ontological_planner/ManipulationRegions.h>
+#include <ontological_planner/PlaceRegions.h>
 #include <ontological_planner/ObjectClassification.h>
 #include <ontological_planner/TaskKnowledge.h>
 #include <ontological_planner/ValidRegion.h>
@@ -68,6 +70,11 @@ UpdateWorld::Request updateWorldRequest(const core::WorldFacts& world)
   request.goal_y = world.goal_y;
   request.friction = world.friction;
   request.gravity = world.gravity;
+  request.has_bounds = world.has_bounds;
+  request.x_min = world.x_min;
+  request.y_min = world.y_min;
+  request.x_max = world.x_max;
+  request.y_max = world.y_max;
   return request;
 }
 
@@ -99,6 +106,24 @@ std::vector<core::ManipulationRegion> RosReasonerClient::manipulationRegions()
   std::vector<core::ManipulationRegion> result;
   for (const auto& r : call("manipulation_regions", ManipulationRegions()).regions)
     result.push_back({r.object, r.element, {r.cx, r.cy, r.yaw, r.hx, r.hy}});
+  return result;
+}
+
+std::vector<core::ManipulationRegion> RosReasonerClient::graspRegions()
+{
+  std::vector<core::ManipulationRegion> result;
+  for (const auto& r : call("grasp_regions", GraspRegions()).regions)
+    result.push_back({r.object, r.element, {r.cx, r.cy, r.yaw, r.hx, r.hy}});
+  return result;
+}
+
+std::vector<core::PlaceRegion> RosReasonerClient::placeRegionsOf(const std::string& object)
+{
+  PlaceRegions srv;
+  srv.request.object = object;
+  std::vector<core::PlaceRegion> result;
+  for (const auto& r : call("place_regions", srv).regions)
+    result.push_back({r.object, r.kind, {r.cx, r.cy, r.yaw, r.hx, r.hy}});
   return result;
 }
 
@@ -151,7 +176,17 @@ std::vector<core::ClearingStep> RosReasonerClient::clearingPlan()
 core::TaskKnowledge RosReasonerClient::taskKnowledge()
 {
   const auto r = call("task_knowledge", TaskKnowledge());
-  return {r.robot, r.goal_radius, r.max_push_force, r.max_speed};
+  core::TaskKnowledge task;
+  task.robot = r.robot;
+  task.goal_radius = r.goal_radius;
+  task.max_push_force = r.max_push_force;
+  task.max_speed = r.max_speed;
+  task.has_gripper = r.has_gripper != 0;
+  task.max_payload = r.max_payload;
+  task.max_grasp_width = r.max_grasp_width;
+  task.grasp_region_depth = r.grasp_region_depth;
+  task.goal_object = r.goal_object;
+  return task;
 }
 
 }  // namespace ontological_planner

@@ -29,6 +29,8 @@ public:
   std::vector<ObjectClass> objectClassification() override { return objectClassification("", "", ""); }
   std::vector<ObjectAction> actionTypes() override { return actionTypes("", "", ""); }
   std::vector<ManipulationRegion> manipulationRegions() override;
+  std::vector<ManipulationRegion> graspRegions() override;
+  std::vector<PlaceRegion> placeRegionsOf(const std::string& object) override;
   std::vector<std::string> goalOccupants() override;
   std::vector<RegionValidity> validRegions() override { return validRegions("", "", ""); }
   std::vector<RegionValidity> validRegionsOf(const std::string& object) override

@@ -6,7 +6,9 @@
 #include <ontological_planner/ActionType.h>
 #include <ontological_planner/DetermineGoalRegion.h>
 #include <ontological_planner/LoadScene.h>
+#include <ontological_planner/GraspRegions.h>
 #include <ontological_planner/ManipulationRegions.h>
+#include <ontological_planner/PlaceRegions.h>
 #include <ontological_planner/ObjectClassification.h>
 #include <ontological_planner/PrologFinish.h>
 #include <ontological_planner/PrologNextSolution.h>
@@ -55,6 +57,8 @@ private:
   bool clearingPlan(ClearingPlan::Request& req, ClearingPlan::Response& res);
   bool manipulationRegions(ManipulationRegions::Request& req, ManipulationRegions::Response& res);
   bool taskKnowledge(TaskKnowledge::Request& req, TaskKnowledge::Response& res);
+  bool graspRegions(GraspRegions::Request& req, GraspRegions::Response& res);
+  bool placeRegions(PlaceRegions::Request& req, PlaceRegions::Response& res);
   bool updateWorld(UpdateWorld::Request& req, UpdateWorld::Response& res);
   bool loadScene(LoadScene::Request& req, LoadScene::Response& res);
   void reapIdleQueries(const ros::TimerEvent&);

@@ -4,6 +4,7 @@
 #include "ontological_planner/reasoner.h"
 #include "ontological_planner/scene.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,7 +25,7 @@ enum class BodyClass
  */
 BodyClass bodyClassNamed(const std::string& name);
 
-/** \brief A manipulation region of a body (object frame), with the index of its owner in Scene::bodies. */
+/** \brief A manipulation region (or grasp region) of a body (object frame), with the index of its owner in Scene::bodies. */
 struct RegionModel
 {
   size_t body{0};
@@ -43,9 +44,16 @@ struct AbstractKnowledge
   size_t robot{0};
   std::vector<BodyClass> classes;
   std::vector<RegionModel> regions;
+  std::vector<RegionModel> grasp_regions;  ///< grasp_region/4: where the robot must be to grasp a part that admits pick
+  /// Scene::bodies index of the body the goal asks for in the goal region (TaskKnowledge::goal_object), if any
+  std::optional<size_t> goal_object;
 
   /** \brief Region indices of a body. */
   std::vector<size_t> regionsOf(size_t body) const;
+  /** \brief Grasp region indices of a body (none: it cannot be picked). */
+  std::vector<size_t> graspRegionsOf(size_t body) const;
+  /** \brief Whether the robot has a gripper (the control then has a gripper command and the state a held body). */
+  bool canPick() const { return task.has_gripper; }
 };
 
 /**

@@ -15,6 +15,10 @@ namespace ontological_planner::core
  * uniformly from the control bounds as in the baseline. KPIECE1 draws from it directly; PDST, RRT and EST
  * through their directed control sampler, which passes the state; SST samples controls without a state,
  * so it never gets guided controls.
+ *
+ * With a gripper, a guided control carries KnowledgeGoal::gripperCommand (grasp in the grasp region, release
+ * in the place region); every other control keeps the gripper as it is: with knowledge no grasp or release is
+ * sampled where no carry applies.
  */
 class KnowledgeControlSampler : public ompl::control::ControlSampler
 {
@@ -31,11 +35,15 @@ public:
   static constexpr double kMinSpeedFraction = 0.5;  ///< slowest guided speed, as a fraction of the robot's
 
 private:
+  /** A uniform velocity; the gripper kept. */
+  void sampleVelocity(ompl::control::Control* control);
+
   ompl::control::ControlSamplerPtr uniform_;
   const KnowledgeGoal& goal_;
   double max_speed_;
   double heading_bias_;
   double heading_spread_;  ///< rad, largest deviation from the heading
+  bool gripper_;           ///< the control has a gripper command
 };
 
 }  // namespace ontological_planner::core

@@ -1,6 +1,7 @@
 #ifndef ONTOLOGICAL_PLANNER_KNOWLEDGE_GOAL_H
 #define ONTOLOGICAL_PLANNER_KNOWLEDGE_GOAL_H
 
+#include "ontological_planner/carry_guidance.h"
 #include "ontological_planner/plan_progress.h"
 #include "ontological_planner/planning_setup.h"
 #include "ontological_planner/push_guidance.h"
@@ -22,8 +23,12 @@ namespace ontological_planner::core
  *    the robot placed in its push region, or inside the goal circle once the goal is free;
  *  - heading (KnowledgeControlSampler, for KPIECE1, PDST, RRT and EST): PushGuidance::heading.
  *
- * Without knowledge (the baseline): distance of the robot to the goal and samples in the goal circle
- * with the bodies at their initial poses. Not thread-safe: one per planner, as OMPL uses it.
+ * With a gripper, CarryGuidance comes first in all three channels (and gives the gripper command); when
+ * the goal asks for an object, the goal is that object resting (not held, at most kRestingSpeed) with its
+ * centre in the goal circle.
+ *
+ * Without knowledge (the baseline): distance of the robot (or the goal's object) to the goal and samples in
+ * the goal circle with the bodies at their initial poses. Not thread-safe: one per planner, as OMPL uses it.
  */
 class KnowledgeGoal : public ompl::base::GoalSampleableRegion
 {
@@ -47,19 +52,32 @@ public:
   std::optional<size_t> pushRegion(const ompl::base::State* state) const;
   /** \brief The unit direction knowledge leads the robot in this state (PushGuidance::heading); none in the baseline. */
   std::optional<std::array<double, 2>> heading(const ompl::base::State* state) const;
+  /** \brief In words, the manipulation step knowledge leads to in this state (CarryGuidance, else PushGuidance). */
+  std::string manipulationStep(const ompl::base::State* state) const;
+  /** \brief The gripper command knowledge gives in this state (Keep in the baseline and where no carry applies). */
+  GripperCommand gripperCommand(const ompl::base::State* state) const;
   /** \brief The guidance over poses and kappa that the OMPL channels above adapt. */
   const PushGuidance& guidance() const { return guidance_; }
+  const CarryGuidance& carryGuidance() const { return carry_; }
+
+  static constexpr double kRestingSpeed = 1e-3;  ///< m/s: the goal's object at or below rests
 
 private:
   /** distanceGoal of state, whose poses are given. */
   double distanceAt(const ompl::base::State* state, const std::vector<Pose2D>& poses) const;
   /** Reads the poses of state into poses_. */
   const std::vector<Pose2D>& posesOf(const ompl::base::State* state) const;
+  /** The carry knowledge leads to in state (none in the baseline, without a gripper, or where none applies). */
+  std::optional<CarryGuidance::Carry> carryIn(const ompl::base::State* state, const std::vector<Pose2D>& poses,
+                                              const InstantiatedKnowledge* kappa) const;
+  /** Whether state satisfies the goal, whose poses are given. */
+  bool reached(const ompl::base::State* state, const std::vector<Pose2D>& poses) const;
   /** Keeps state as the best one when its goal distance is the lowest so far and it is valid. */
   void rememberIfBest(const ompl::base::State* state, double distance) const;
 
   PlanningSetup& setup_;
   PushGuidance guidance_;
+  CarryGuidance carry_;
   unsigned int robot_x_;
   mutable std::vector<Pose2D> poses_;
   mutable ompl::RNG rng_;

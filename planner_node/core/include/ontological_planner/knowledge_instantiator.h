@@ -17,7 +17,9 @@ namespace ontological_planner::core
  * A reasoner round trip per propagation step would dominate planning, so answers are cached by the
  * discrete situation that determines them (which body overlaps which manipulation region of a
  * constraint-oriented body -- the only regions the rules consult --, which body overlaps the goal region);
- * the reasoner is asked again only when that situation changes. In Verify mode the reasoner is asked
+ * the reasoner is asked again only when that situation changes. With a gripper the situation also holds
+ * which body overlaps which grasp region and which body is held; the place regions of a situation are those
+ * of its first world (a body the carried one shoves aside does not change them until the situation changes). In Verify mode the reasoner is asked
  * every time, as Algorithm 1 does, and its answer is returned; where the cache holds an answer for the
  * same situation, a disagreement is counted (Statistics::mismatches). Not thread-safe: one instantiator
  * per planning thread.
@@ -46,16 +48,19 @@ public:
   KnowledgeInstantiator(Reasoner& reasoner, const Scene& scene, const AbstractKnowledge& knowledge, Mode mode,
                         std::mutex* reasoner_lock = nullptr);
 
-  /** \brief kappa for bodies at poses (indexed as Scene::bodies). */
-  std::shared_ptr<const InstantiatedKnowledge> instantiate(const std::vector<Pose2D>& poses);
+  /** \brief kappa for bodies at poses (indexed as Scene::bodies), the robot holding held. */
+  std::shared_ptr<const InstantiatedKnowledge> instantiate(const std::vector<Pose2D>& poses,
+                                                           std::optional<size_t> held = std::nullopt);
 
-  /** \brief The discrete situation of poses, as a key: one character per region x body and per body. */
-  std::string situation(const std::vector<Pose2D>& poses) const;
+  /** \brief The discrete situation of poses, as a key: one character per region x body and per body (and the held body). */
+  std::string situation(const std::vector<Pose2D>& poses, std::optional<size_t> held = std::nullopt) const;
 
   const Statistics& statistics() const { return statistics_; }
 
 private:
-  std::shared_ptr<InstantiatedKnowledge> askReasoner(const std::vector<Pose2D>& poses);
+  std::shared_ptr<InstantiatedKnowledge> askReasoner(const std::vector<Pose2D>& poses, std::optional<size_t> held);
+  /** The body whose place regions kappa holds: the held one, the goal's object, or a pickable goal occupant. */
+  std::optional<size_t> bodyToCarry(const InstantiatedKnowledge& kappa, std::optional<size_t> held) const;
   /** The clearing plan's steps on K's regions, each with what the later ones cost (empty for one step). */
   std::vector<PlannedPush> plannedPushes(const std::vector<ClearingStep>& steps) const;
 

@@ -18,6 +18,8 @@ public:
   {
   }
   bool allowed(size_t body, const PhysicsWorld& world) const override;
+  /** \brief Rule 1 for what the robot holds: it must not touch a body that is fixed now. */
+  bool heldMayTouch(size_t body) const override;
 
 private:
   const AbstractKnowledge& knowledge_;
@@ -30,6 +32,7 @@ class BaselineContactPolicy : public ContactPolicy
 public:
   explicit BaselineContactPolicy(const Scene& scene) : scene_(scene) {}
   bool allowed(size_t body, const PhysicsWorld& world) const override;
+  bool heldMayTouch(size_t body) const override { return !scene_.bodies[body].anchored; }
 
 private:
   const Scene& scene_;
@@ -38,6 +41,11 @@ private:
 /**
  * \brief Propagate(u, kappa): q_{t+1} = f(q_t, u_t, kappa_t), with kappa_t = xi(q_t) from the instantiator
  * (or none in the baseline). The result carries the forbidden-contact flag (rule 6) for the validity checker.
+ *
+ * With a gripper, the control's third value is a GripperCommand carried out before the first step: grasp
+ * takes PhysicsWorld::graspableBody() (with knowledge only where graspAllowed, else the propagation is
+ * invalid), release puts the held body down (with knowledge only where placeAllowed, else invalid). In the
+ * baseline a grasp with nothing to grasp does nothing and release is allowed anywhere.
  */
 class KnowledgePropagator : public ompl::control::StatePropagator
 {
@@ -53,6 +61,9 @@ public:
   std::shared_ptr<const InstantiatedKnowledge> knowledgeOf(const ompl::base::State* state) const;
 
 private:
+  /** Carries out the gripper command on the world just written; false when kappa's rules forbid it. */
+  bool useGripper(GripperCommand command, const InstantiatedKnowledge* kappa) const;
+
   PhysicsWorld& physics_;
   const Scene& scene_;
   const AbstractKnowledge& knowledge_;

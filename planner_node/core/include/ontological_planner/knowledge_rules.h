@@ -31,6 +31,13 @@ struct InstantiatedKnowledge
   /// the reasoner's clearing plan when it has more than one step (an occupier that cannot simply be pushed
   /// off the goal, or several occupiers); empty otherwise: then rule 7 alone guides
   std::vector<PlannedPush> clearing_plan;
+  /// per AbstractKnowledge::grasp_regions: valid_region/3 of its element (pickable bodies only)
+  std::vector<bool> grasp_valid;
+  /// the body whose place regions follow: the held one, else the one the task asks to carry
+  std::optional<size_t> carried;
+  /// place_region/3 of carried (world boxes; the target's first when target_first)
+  std::vector<PlanarBox> place_regions;
+  bool target_first{false};
 };
 
 // The rules of the paper's section II-C, one function each. Rule 6 (a propagation with a forbidden
@@ -53,6 +60,16 @@ BodyClass effectiveClass(const AbstractKnowledge& k, const InstantiatedKnowledge
  */
 bool collisionable(const AbstractKnowledge& k, const InstantiatedKnowledge& kappa, size_t body,
                    const Pose2D& body_pose, double robot_x, double robot_y);
+
+/**
+ * \brief The grasp rule: the robot, at (robot_x, robot_y), may grasp body (at body_pose) only from inside a
+ * valid grasp region of one of its parts (those that admit pick).
+ */
+bool graspAllowed(const AbstractKnowledge& k, const InstantiatedKnowledge& kappa, size_t body, const Pose2D& body_pose,
+                  double robot_x, double robot_y);
+
+/** \brief The place rule: the held body may be put down only with its centre (x, y) inside one of its place regions. */
+bool placeAllowed(const InstantiatedKnowledge& kappa, size_t body, double x, double y);
 
 /** \brief The body occupying the goal region that is constraint-oriented, if any. */
 std::optional<size_t> constrainedGoalOccupant(const AbstractKnowledge& k, const InstantiatedKnowledge& kappa);

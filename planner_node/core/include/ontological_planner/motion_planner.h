@@ -70,7 +70,7 @@ struct ExplainedStep
 {
   std::string body;
   std::string element;         ///< the region of body the robot was in when the body started to move ("" if none)
-  std::string action{"push"};
+  std::string action{"push"};  ///< push, pick (grasped at t_start, carried until t_end) or place (put down at t_start)
   double t_start{0.0}, t_end{0.0};  ///< s
   double displacement{0.0};    ///< m, between the body's poses at t_start and t_end
   std::string reason;          ///< the knowledge that allowed it, or "no knowledge" in the baseline
@@ -100,6 +100,7 @@ struct PlanResult
   /// in the baseline, which has no kappa, the start's
   std::vector<std::vector<bool>> region_validity;
   std::vector<std::string> manipulation_steps;  ///< per trajectory sample: what the guidance leads to there
+  std::vector<int> held;  ///< per trajectory sample: the body the robot holds (Scene::bodies index), -1 for none
   std::vector<ExplainedStep> steps;  ///< the manipulations of the re-simulated solution, in the order they began
 };
 

@@ -7,6 +7,7 @@
 #include <ode/ode.h>
 
 #include <array>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -19,7 +20,22 @@ public:
   virtual ~ContactPolicy() = default;
   /** \brief May the robot touch body (index into Scene::bodies) at the current poses of world? */
   virtual bool allowed(size_t body, const class PhysicsWorld& world) const = 0;
+  /** \brief May the body the robot holds touch body? */
+  virtual bool heldMayTouch(size_t body) const = 0;
 };
+
+/** \brief What the gripper does at the start of a control (the control's third value, when the robot has one). */
+enum class GripperCommand
+{
+  Keep,
+  Grasp,
+  Release
+};
+
+/** \brief The command a control value stands for: above 1/3 grasp, below -1/3 release, keep in between. */
+GripperCommand gripperCommandOf(double value);
+/** \brief The control value of a command (the middle of its third of [-1, 1]). */
+double gripperValueOf(GripperCommand command);
 
 /**
  * \brief Whether ODE draws its random numbers (QuickStep's reordering of constraints) from a sequence of the
@@ -37,7 +53,14 @@ bool odeRandomPerThread();
  * commanded planar velocity reached with at most its maximum push force.
  *
  * A world state is a vector of stateDimension() doubles: per dynamic body position (3), quaternion (4),
- * linear (3) and angular (3) velocity, then the time. writeState/readState copy it bit for bit.
+ * linear (3) and angular (3) velocity, then, for a robot with a gripper, the held body (its index + 1, 0 for
+ * none), then the time. writeState/readState copy it bit for bit.
+ *
+ * A robot with a gripper (AbstractKnowledge::canPick) may grasp a body it touches (within kGraspReach) whose
+ * mass and narrower width are within the gripper's payload and span: the body is then lifted (its floor
+ * friction and slider let go) and rigidly attached to the robot by a fixed joint; it moves with the robot,
+ * collides with everything else (the policy decides which of its contacts are forbidden) and never sleeps.
+ * Release puts it down where it is.
  *
  * Bodies at rest sleep: writeState puts every dynamic body whose speeds in the state are at most
  * kRestSpeed to sleep (its body disabled, so that ODE does not integrate it, and its geometry out of the
@@ -56,7 +79,7 @@ public:
   PhysicsWorld& operator=(const PhysicsWorld&) = delete;
 
   /** \brief Number of doubles of a world state. */
-  size_t stateDimension() const { return 13 * dynamic_.size() + 1; }
+  size_t stateDimension() const { return 13 * dynamic_.size() + (has_gripper_ ? 2 : 1); }
   /** \brief Offset of a dynamic body's block in a state, or -1 for a static body. */
   int stateOffset(size_t body) const { return offset_[body]; }
   /** \brief The scene's initial state. */
@@ -75,6 +98,19 @@ public:
    */
   bool step(double vx, double vy, const ContactPolicy& policy);
 
+  /** \brief Whether the robot has a gripper: then states record the held body. */
+  bool hasGripper() const { return has_gripper_; }
+  /** \brief The body the robot holds now, if any. */
+  std::optional<size_t> held() const { return held_; }
+  /** \brief The body the robot holds in a state, if any. */
+  std::optional<size_t> heldIn(const double* state) const;
+  /** \brief The body the robot could grasp now (touched, within the gripper's limits; the nearest), if any. */
+  std::optional<size_t> graspableBody() const;
+  /** \brief Attaches body to the robot (it must be graspableBody()). */
+  void grasp(size_t body);
+  /** \brief Puts the held body down where it is. */
+  void release();
+
   double timeStep() const { return step_; }
   size_t robot() const { return robot_; }
   /** \brief How many dynamic bodies sleep now (at rest and out of reach of every moving body). */
@@ -82,6 +118,7 @@ public:
 
   static constexpr double kRestSpeed = 1e-6;   ///< m/s and rad/s: at or below, a body in a state is at rest
   static constexpr double kWakeMargin = 0.02;  ///< m: how near a moving body must come to wake a sleeping one
+  static constexpr double kGraspReach = 0.03;  ///< m: gap between the robot's and a body's footprints that still counts as touching
 
 private:
   /** The ODE world: no gravity (planar), the scene's CFM, ERP and QuickStep iterations. */
@@ -98,6 +135,8 @@ private:
   void driveRobot(dBodyID body, double max_push_force);
   /** A free body: planar motors braked by the floor's friction. */
   void letSlideFreely(size_t i, dBodyID body);
+  /** Attaches (or, with nullopt, lets go) the held body at the bodies' current poses. */
+  void hold(std::optional<size_t> body);
   /** The world box (x_min, y_min, x_max, y_max) of dynamic body i's footprint now, grown by margin. */
   std::array<double, 4> reach(size_t i, double margin) const;
   /** Puts the bodies at rest to sleep, then wakes those near the moving ones. */
@@ -116,6 +155,11 @@ private:
   dSpaceID space_{nullptr};
   dJointGroupID contacts_{nullptr};
   dJointID robot_drive_{nullptr};
+  bool has_gripper_{false};
+  double max_payload_{0.0}, max_grasp_width_{0.0};
+  std::optional<size_t> held_;
+  dJointID grip_{nullptr};            ///< the fixed joint robot - held body
+  std::vector<dJointID> floor_joints_;  ///< per scene body: its slider or planar joint (nullptr when static)
   std::vector<dBodyID> bodies_;  ///< per scene body (nullptr when static)
   std::vector<dGeomID> geoms_;
   std::vector<std::pair<size_t, size_t>> near_pairs_;  ///< this step's candidate pairs (scene body indices)

@@ -86,6 +86,16 @@ public:
    */
   std::string manipulationStep(const std::vector<Pose2D>& poses, const InstantiatedKnowledge* kappa) const;
 
+  /**
+   * \brief Where the robot should head for (target_x, target_y): the target itself when the straight way misses
+   * the footprint of body, else the corner of that footprint inflated by the robot's half-diagonal that the
+   * robot sees past the footprint and that makes the way round the shortest (the target when it sees none).
+   */
+  std::array<double, 2> detourAround(const Pose2D& body, const PlanarBox& footprint, const Pose2D& robot,
+                                     double target_x, double target_y) const;
+  /** \brief True while a constrained body occupies the goal and rule 7 has a push for it that is not obstructed. */
+  bool pushClearsGoal(const std::vector<Pose2D>& poses, const InstantiatedKnowledge& kappa) const;
+
   /** \brief Margin (m) beyond the push that clears the goal that the pushed body needs free. */
   static constexpr double kPushClearance = 0.05;
 
@@ -101,14 +111,6 @@ private:
   double stepCost(const std::vector<Pose2D>& poses, const PlannedPush& step) const;
   /** Distance of the robot to the world box of region at poses (0 inside). */
   double robotToRegion(const std::vector<Pose2D>& poses, size_t region) const;
-  /**
-   * Where the robot should head for (target_x, target_y): the target itself when the straight way misses the
-   * footprint of body, else the corner of that footprint inflated by robot_clearance_ that the robot sees
-   * past the footprint and that makes the way round the shortest (the target when it sees none).
-   */
-  std::array<double, 2> detourAround(const Pose2D& body, const PlanarBox& footprint, const Pose2D& robot,
-                                     double target_x, double target_y) const;
-
   const Scene& scene_;
   const AbstractKnowledge& knowledge_;
   std::vector<PlanarBox> footprints_;  ///< of each body, in its own frame

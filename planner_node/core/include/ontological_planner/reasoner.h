@@ -33,6 +33,9 @@ struct WorldFacts
   double goal_x{0.0}, goal_y{0.0};
   double friction{0.0};
   double gravity{9.81};
+  /// the bounds the planner moves in (Scene bounds): the free floor where a held body may be put down
+  bool has_bounds{false};
+  double x_min{0.0}, y_min{0.0}, x_max{0.0}, y_max{0.0};
 };
 
 /** \brief One answer of object_classification/3. */
@@ -52,6 +55,14 @@ struct ManipulationRegion
 {
   std::string object, element;
   PlanarBox local;
+};
+
+/** \brief One answer of place_region/3: where a held object may be put down, in the world. */
+struct PlaceRegion
+{
+  std::string object;
+  std::string kind;  ///< "target" (the task's target region) or "floor" (a free cell)
+  PlanarBox box;
 };
 
 /** \brief One answer of valid_region/3. */
@@ -86,13 +97,19 @@ struct ClearingStep
   double cost{0.0};         ///< approach + push, m
 };
 
-/** \brief Facts of the task: the robot, the goal region's radius and the robot's limits. */
+/** \brief Facts of the task: the robot, the goal region's radius, the robot's limits and gripper, what the goal asks. */
 struct TaskKnowledge
 {
   std::string robot;
   double goal_radius{0.0};
   double max_push_force{0.0};
   double max_speed{0.0};
+  /// gripper/3: a robot without (one of maxPayload, maxGraspWidth, graspRegionDepth) cannot pick
+  bool has_gripper{false};
+  double max_payload{0.0};         ///< kg
+  double max_grasp_width{0.0};     ///< m
+  double grasp_region_depth{0.0};  ///< m
+  std::string goal_object;  ///< goal_object/1: the object the goal asks for in the goal region; empty: the robot's goal
 };
 
 /**
@@ -120,6 +137,10 @@ public:
   virtual std::vector<ObjectAction> actionTypes() = 0;
   /** \brief The manipulation regions of all pushable elements (object frame). */
   virtual std::vector<ManipulationRegion> manipulationRegions() = 0;
+  /** \brief The grasp regions of all elements that admit pick (object frame; grasp_region/4). */
+  virtual std::vector<ManipulationRegion> graspRegions() = 0;
+  /** \brief The answers of place_region(object, K, B) at the current world, the target first. */
+  virtual std::vector<PlaceRegion> placeRegionsOf(const std::string& object) = 0;
   /** \brief The objects occupying the goal region (empty when it is free). */
   virtual std::vector<std::string> goalOccupants() = 0;
   /** \brief All answers of valid_region(O, E, V). */

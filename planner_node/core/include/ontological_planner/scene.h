@@ -64,11 +64,15 @@ struct PhysicsSettings
 struct Scene
 {
   std::string name;
+  std::string file;  ///< the scene.yaml it was read from
   std::string directory;
   std::string owl_file;
   double x_min{0.0}, x_max{0.0}, y_min{0.0}, y_max{0.0};
   PhysicsSettings physics;
-  double goal_x{0.0}, goal_y{0.0};
+  double goal_x{0.0}, goal_y{0.0};  ///< the robot's goal, or the target of goal_object
+  /// the body the goal asks for resting within goal_object_radius of (goal_x, goal_y); empty: the robot's goal
+  std::string goal_object;
+  double goal_object_radius{0.0};
   std::vector<BodyModel> bodies;
 
   /** \brief The body called name; throws SceneError if there is none. */

@@ -29,6 +29,8 @@ public:
   std::vector<core::ObjectClass> objectClassification() override;
   std::vector<core::ObjectAction> actionTypes() override;
   std::vector<core::ManipulationRegion> manipulationRegions() override;
+  std::vector<core::ManipulationRegion> graspRegions() override;
+  std::vector<core::PlaceRegion> placeRegionsOf(const std::string& object) override;
   std::vector<std::string> goalOccupants() override;
   std::vector<core::RegionValidity> validRegions() override { return validRegionsOf(""); }
   std::vector<core::RegionValidity> validRegionsOf(const std::string& object) override;
