@@ -178,7 +178,7 @@ class PlannerNode(unittest.TestCase):
         for kwargs, expected in [({"planner": "AStar"}, "unknown planner 'AStar'"),
                                  ({"time_limit": 0.0}, "time_limit"),
                                  ({"time_limit": -3.0}, "time_limit"),
-                                 ({"scene": "nowhere"}, "corridor, paper_room, paper_room_side"),
+                                 ({"scene": "nowhere"}, "paper_room, paper_room_side"),
                                  ({"scene": "../../etc"}, "unknown scene")]:
             response = self.request(**kwargs)
             self.assertFalse(response.success, kwargs)
