@@ -105,6 +105,30 @@ TEST(Gripper, AHeldBodyTouchingAWallInvalidatesTheState)
   EXPECT_FALSE(experiment.valid(into_wall));
 }
 
+TEST(Gripper, ASleepingBodyGraspedFromJustOutsideItsWakingReachIsWokenOnce)
+{
+  // 2.5 cm from the crate, at rest: the crate sleeps (out of the 2 cm waking reach) and is grasped (3 cm);
+  // moving, the robot's reach grows over where the crate slept, which must not wake it a second time
+  PushExperiment experiment(false, niche());
+  const auto grasped = experiment.run(kGraspX - 0.025, kGraspY, 0.0, 0.5, 0.2, GripperCommand::Grasp);
+  ASSERT_EQ(experiment.held(grasped), bodyIndex(niche(), "crate_1"));
+  EXPECT_TRUE(experiment.valid(grasped));
+  EXPECT_NEAR(experiment.bodyCoordinate(grasped, "crate_1", 1), kGraspY + 0.1, 0.02);  // carried along
+  EXPECT_TRUE(experiment.valid(experiment.propagate(grasped, -0.5, -0.1, 1.0)));
+}
+
+TEST(Gripper, ABodyGraspedWhereItLeansOnAWallIsLiftedOffItButHittingTheWallAgainIsForbidden)
+{
+  PushExperiment experiment(false, niche());
+  auto start = experiment.startWithRobotAt(2.5, kGraspY);  // the crate pushed against the east wall (x = 3.0)
+  const auto crate = static_cast<unsigned int>(experiment.setup->stateSpace().positionIndex(bodyIndex(niche(), "crate_1")));
+  start[crate] = 2.85;
+  const auto lifted = experiment.propagate(start, -0.5, 0.0, 0.5, GripperCommand::Grasp);
+  ASSERT_TRUE(experiment.held(lifted));
+  EXPECT_TRUE(experiment.valid(lifted));
+  EXPECT_FALSE(experiment.valid(experiment.propagate(lifted, 0.8, 0.0, 1.0)));  // carried back into the wall
+}
+
 TEST(Rules, WithKnowledgeAGraspOutsideAValidGraspRegionAndAReleaseOutsideAPlaceRegionAreInvalid)
 {
   PushExperiment knowledge(true, niche());

@@ -25,6 +25,14 @@ CarryGuidance::CarryGuidance(const Scene& scene, const AbstractKnowledge& knowle
     }
 }
 
+bool CarryGuidance::pushed(size_t body, const std::vector<Pose2D>& poses, const InstantiatedKnowledge& kappa) const
+{
+  for (const auto& step : kappa.clearing_plan)  // the task planner clears the goal with pushes of it
+    if (knowledge_.regions[step.region].body == body)
+      return true;
+  return knowledge_.classes[body] == BodyClass::Constrained && push_.pushClearsGoal(poses, kappa);
+}
+
 bool CarryGuidance::nearestInSight(const Pose2D& body, const std::vector<PlanarBox>& places, PlanarBox& place) const
 {
   std::vector<std::pair<double, size_t>> by_distance;
@@ -73,9 +81,7 @@ std::optional<CarryGuidance::Carry> CarryGuidance::carry(const std::vector<Pose2
   result.held = held == kappa.carried;
   if (!result.held)
   {
-    if (knowledge_.goal_object == result.body ? objectInTarget(poses, held)
-                                              : knowledge_.classes[result.body] == BodyClass::Constrained &&
-                                                    push_.pushClearsGoal(poses, kappa))
+    if (knowledge_.goal_object == result.body && objectInTarget(poses, held))
       return std::nullopt;
     double nearest = std::numeric_limits<double>::infinity();
     for (const size_t r : knowledge_.graspRegionsOf(result.body))
@@ -100,8 +106,13 @@ std::optional<CarryGuidance::Carry> CarryGuidance::carry(const std::vector<Pose2
                                                                    scene_.goal_y - result.place.cy) -
                                                             knowledge_.task.goal_radius);
   result.cost = carry + after + kPhaseCost;
-  if (!result.held)
-    result.cost += robotToGraspRegion(poses, *result.grasp_region) + kPhaseCost;
+  if (result.held)
+    return result;
+  result.cost += robotToGraspRegion(poses, *result.grasp_region) + kPhaseCost;
+  // pushes that clear the goal (the task planner's, or rule 7's), where they are cheaper, are the way
+  if (knowledge_.goal_object != result.body && pushed(result.body, poses, kappa) &&
+      push_.goalDistance(poses, kappa) <= result.cost)
+    return std::nullopt;
   return result;
 }
 

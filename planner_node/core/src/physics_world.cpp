@@ -389,13 +389,24 @@ void PhysicsWorld::hold(std::optional<size_t> body)
     dJointDisable(floor_joints_[*held_]);  // lifted: no floor friction, no slider
     grip_ = dJointCreateFixed(world_, nullptr);
     dJointAttach(grip_, bodies_[robot_], bodies_[*held_]);
-    asleep_[*held_] = 0;
-    dBodyEnable(bodies_[*held_]);
-    if (!dSpaceQuery(space_, geoms_[*held_]))
+    if (asleep_[*held_])  // grasped where it rested: awake from now on
+    {
+      asleep_[*held_] = 0;
+      dBodyEnable(bodies_[*held_]);
       dSpaceAdd(space_, geoms_[*held_]);
+      if (const auto it = std::find(sleeping_.begin(), sleeping_.end(), *held_); it != sleeping_.end())
+        sleeping_.erase(it);
+      moving_.push_back(*held_);
+    }
   }
-  if (held_)
-    dJointSetFixed(grip_);  // the grip as the bodies stand now (a state may hold the body another way)
+  if (!held_)
+    return;
+  dJointSetFixed(grip_);  // the grip as the bodies stand now (a state may hold the body another way)
+  resting_contacts_.clear();  // what the held body leans on as it stands: lifting it off there hits nothing
+  dContactGeom contact;
+  for (size_t i = 0; i < geoms_.size(); ++i)
+    if (i != *held_ && i != robot_ && dCollide(geoms_[*held_], geoms_[i], 1, &contact, sizeof(dContactGeom)) > 0)
+      resting_contacts_.push_back(i);
 }
 
 std::optional<size_t> PhysicsWorld::graspableBody() const
@@ -512,7 +523,9 @@ void PhysicsWorld::collide(dGeomID a, dGeomID b)
   }
   else if (held_ && (index_a == *held_ || index_b == *held_))
   {
-    if (!policy_->heldMayTouch(index_a == *held_ ? index_b : index_a))
+    const size_t other = index_a == *held_ ? index_b : index_a;
+    if (!policy_->heldMayTouch(other) &&
+        std::find(resting_contacts_.begin(), resting_contacts_.end(), other) == resting_contacts_.end())
       forbidden_contact_ = true;
   }
   for (int k = 0; k < n; ++k)

@@ -16,8 +16,9 @@ namespace ontological_planner::core
  * no OMPL, no state. KnowledgeGoal and KnowledgeControlSampler consult it before PushGuidance.
  *
  * The body to carry is kappa's (KnowledgeInstantiator): the held one; else the goal's object while it is not
- * in its target; else a pickable goal occupant, unless it is constraint-oriented with a push of rule 7 that
- * clears the goal unobstructed (pushing is then the cheaper way). The robot is led to the nearest valid grasp
+ * in its target; else a pickable goal occupant, unless pushes clear it and cost less (PushGuidance's goal
+ * distance against the carry's): kappa's clearing plan pushes it (several bodies to clear), or it is
+ * constraint-oriented with a push of rule 7 that clears the goal unobstructed. The robot is led to the nearest valid grasp
  * region of that body and grasps there; holding it, the robot carries it to a place region (the target when
  * the goal asks for that body, else the nearest free floor cell it can be carried to in a straight line past
  * the anchored bodies) and releases it there; then the goal.
@@ -57,6 +58,8 @@ public:
   static constexpr double kPhaseCost = 0.5;
 
 private:
+  /** Whether pushes clear body off the goal: kappa's clearing plan pushes it, or rule 7 does, unobstructed. */
+  bool pushed(size_t body, const std::vector<Pose2D>& poses, const InstantiatedKnowledge& kappa) const;
   /** The nearest of places whose centre body can be carried to straight, past the anchored bodies; false if none. */
   bool nearestInSight(const Pose2D& body, const std::vector<PlanarBox>& places, PlanarBox& place) const;
   /** Distance of the robot to grasp region r of K at poses (0 inside). */

@@ -59,7 +59,8 @@ bool odeRandomPerThread();
  * A robot with a gripper (AbstractKnowledge::canPick) may grasp a body it touches (within kGraspReach) whose
  * mass and narrower width are within the gripper's payload and span: the body is then lifted (its floor
  * friction and slider let go) and rigidly attached to the robot by a fixed joint; it moves with the robot,
- * collides with everything else (the policy decides which of its contacts are forbidden) and never sleeps.
+ * collides with everything else and never sleeps. The policy decides which of its contacts are forbidden,
+ * except with bodies it already touched in the state written (a crate grasped where it leans on a wall).
  * Release puts it down where it is.
  *
  * Bodies at rest sleep: writeState puts every dynamic body whose speeds in the state are at most
@@ -159,6 +160,9 @@ private:
   double max_payload_{0.0}, max_grasp_width_{0.0};
   std::optional<size_t> held_;
   dJointID grip_{nullptr};            ///< the fixed joint robot - held body
+  /// bodies the held body touched in the state written (or when grasped): it leans on them, and touching them
+  /// is not a new contact; any other contact the policy forbids is
+  std::vector<size_t> resting_contacts_;
   std::vector<dJointID> floor_joints_;  ///< per scene body: its slider or planar joint (nullptr when static)
   std::vector<dBodyID> bodies_;  ///< per scene body (nullptr when static)
   std::vector<dGeomID> geoms_;
