@@ -15,6 +15,7 @@ from ontological_planner.srv import Plan
 
 SHAPES = (Marker.CUBE, Marker.CYLINDER, Marker.SPHERE)
 LINES = (Marker.LINE_STRIP, Marker.LINE_LIST)
+POINT_LISTS = LINES + (Marker.CUBE_LIST, Marker.SPHERE_LIST, Marker.POINTS, Marker.TRIANGLE_LIST)
 BODIES = ["robot", "car", "wall_north", "wall_south", "wall_east", "wall_west"]
 ANCHORED = {"wall_north", "wall_south", "wall_east", "wall_west"}
 
@@ -42,7 +43,9 @@ def rviz_warnings(marker):
     if marker.type in LINES and (not marker.points or (marker.type == Marker.LINE_LIST and len(marker.points) % 2)
                                  or (marker.type == Marker.LINE_STRIP and len(marker.points) < 2)):
         found.append("points missing")
-    if marker.type not in LINES and marker.points:
+    if marker.type == Marker.CUBE_LIST and not marker.points:
+        found.append("points missing")
+    if marker.type not in POINT_LISTS and marker.points:
         found.append("non-empty points ignored")
     if marker.colors and len(marker.colors) != len(marker.points):
         found.append("colors do not match points")

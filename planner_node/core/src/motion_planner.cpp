@@ -306,6 +306,17 @@ void MotionPlanner::describeStart(const PlanningSetup& setup, PlanResult& result
       start.valid |= v.object == start.object && v.element == start.element && v.valid;
     result.start_regions.push_back(start);
   }
+  for (const auto& region : knowledge.grasp_regions)
+  {
+    const BodyModel& owner = scene_.bodies[region.body];
+    StartRegion start{owner.name, region.element, region.body, region.local,
+                      toWorld({owner.x, owner.y, owner.yaw}, region.local), false};
+    for (const auto& v : validity)
+      start.valid |= v.object == start.object && v.element == start.element && v.valid;
+    result.start_grasp_regions.push_back(start);
+  }
+  if (const auto kappa = setup.propagator().knowledgeOf(setup.initialState().get()))
+    result.start_place_regions = kappa->place_regions;
 }
 
 void MotionPlanner::setUpProblem(PlanningSetup& setup, const PlanRequest& request)

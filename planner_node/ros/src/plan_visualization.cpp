@@ -38,7 +38,8 @@ std_msgs::ColorRGBA color(float r, float g, float b, float a)
 const std_msgs::ColorRGBA kAnchored = color(0.5f, 0.5f, 0.5f, 1.0f), kMovable = color(0.2f, 0.4f, 0.9f, 1.0f),
                           kRobot = color(1.0f, 0.5f, 0.0f, 1.0f), kGoal = color(1.0f, 0.8f, 0.0f, 0.6f),
                           kValid = color(0.1f, 0.8f, 0.1f, 0.5f), kInvalid = color(0.9f, 0.1f, 0.1f, 0.5f),
-                          kLabel = color(1.0f, 1.0f, 1.0f, 1.0f), kTree = color(0.3f, 0.3f, 0.3f, 0.8f);
+                          kLabel = color(1.0f, 1.0f, 1.0f, 1.0f), kTree = color(0.3f, 0.3f, 0.3f, 0.8f),
+                          kHeld = color(0.9f, 0.2f, 0.9f, 1.0f), kPlace = color(0.6f, 0.3f, 0.9f, 0.25f);
 constexpr double kLabelHeight = 0.12, kStepHeight = 0.18;
 
 /** What the replay says at sample: the explained manipulation under way, else where the guidance leads. */
@@ -88,7 +89,7 @@ visualization_msgs::Marker PlanVisualization::marker(const std::string& ns, int 
 visualization_msgs::MarkerArray PlanVisualization::sceneMarkers(const core::Scene& scene, const core::PlanResult& plan,
                                                                 const std::vector<core::Pose2D>& poses,
                                                                 const std::vector<bool>& region_validity,
-                                                                const std::string& step) const
+                                                                const std::string& step, int held) const
 {
   visualization_msgs::MarkerArray markers;
   auto clear = marker("", 0, visualization_msgs::Marker::CUBE);  // what an earlier scene drew goes
@@ -116,9 +117,11 @@ visualization_msgs::MarkerArray PlanVisualization::sceneMarkers(const core::Scen
     m.scale.z = 2 * hz;
     m.pose.position = point(poses[i].x, poses[i].y, hz);
     m.pose.orientation = yawQuaternion(poses[i].yaw);
-    m.color = i == plan.robot ? kRobot : b.anchored ? kAnchored : kMovable;
+    const bool is_held = held == static_cast<int>(i);
+    m.color = i == plan.robot ? kRobot : is_held ? kHeld : b.anchored ? kAnchored : kMovable;
     markers.markers.push_back(m);
-    label("body_labels", static_cast<int>(i), b.name, poses[i].x, poses[i].y, 2 * hz + kLabelHeight);
+    label("body_labels", static_cast<int>(i), is_held ? b.name + " (held)" : b.name, poses[i].x, poses[i].y,
+          2 * hz + kLabelHeight);
   }
   auto goal = marker("goal_region", 0, visualization_msgs::Marker::CYLINDER);
   goal.pose.position = point(scene.goal_x, scene.goal_y, 0.01);
@@ -141,6 +144,32 @@ visualization_msgs::MarkerArray PlanVisualization::sceneMarkers(const core::Scen
     markers.markers.push_back(m);
     label("region_labels", static_cast<int>(r), region.element + (region_validity[r] ? "" : " (not valid)"), box.cx,
           box.cy, 0.04);
+  }
+  for (size_t r = 0; r < plan.start_grasp_regions.size(); ++r)  // drawn at their owners' poses, valid at the start
+  {
+    const auto& region = plan.start_grasp_regions[r];
+    const core::PlanarBox box = core::toWorld(poses[region.body], region.local);
+    auto m = marker("grasp_regions", static_cast<int>(r), visualization_msgs::Marker::CUBE);
+    m.pose.position = point(box.cx, box.cy, 0.012);
+    m.pose.orientation = yawQuaternion(box.yaw);
+    m.scale.x = 2 * box.hx;
+    m.scale.y = 2 * box.hy;
+    m.scale.z = 0.005;
+    m.color = region.valid ? kValid : kInvalid;
+    markers.markers.push_back(m);
+    label("grasp_region_labels", static_cast<int>(r), "grasp " + region.element, box.cx, box.cy, 0.06);
+  }
+  if (!plan.start_place_regions.empty())  // one list: a body can have hundreds of free floor cells
+  {
+    auto cells = marker("place_regions", 0, visualization_msgs::Marker::CUBE_LIST);
+    const core::PlanarBox& first = plan.start_place_regions.front();
+    cells.scale.x = 2 * first.hx * 0.9;
+    cells.scale.y = 2 * first.hy * 0.9;
+    cells.scale.z = 0.003;
+    cells.color = kPlace;
+    for (const auto& cell : plan.start_place_regions)
+      cells.points.push_back(point(cell.cx, cell.cy, 0.002));
+    markers.markers.push_back(cells);
   }
   if (!step.empty())
   {
@@ -220,7 +249,7 @@ void PlanVisualization::showScene(const core::Scene& scene, const core::PlanResu
   for (const auto& region : described.start_regions)
     validity.push_back(region.valid);
   const std::string step = described.manipulation_steps.empty() ? "" : described.manipulation_steps.front();
-  scene_markers_pub_.publish(sceneMarkers(scene, described, poses, validity, step));
+  scene_markers_pub_.publish(sceneMarkers(scene, described, poses, validity, step, -1));
   publishFrames(scene, poses, true);
 }
 
@@ -249,7 +278,8 @@ void PlanVisualization::replayStep(const ros::TimerEvent&)
   const auto& poses = replay_.trajectory[i];
   publishFrames(*replay_scene_, poses, false);
   scene_markers_pub_.publish(
-      sceneMarkers(*replay_scene_, replay_, poses, replay_.region_validity[i], stepText(replay_, i)));
+      sceneMarkers(*replay_scene_, replay_, poses, replay_.region_validity[i], stepText(replay_, i),
+                   i < replay_.held.size() ? replay_.held[i] : -1));
 }
 
 }  // namespace ontological_planner

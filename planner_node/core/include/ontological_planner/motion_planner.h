@@ -96,6 +96,9 @@ struct PlanResult
   KnowledgeInstantiator::Statistics knowledge;    ///< reasoner traffic while planning (zeros in the baseline)
   double goal_radius{0.0};                        ///< of the goal region (K)
   std::vector<StartRegion> start_regions;         ///< the manipulation regions at the start (both modes)
+  std::vector<StartRegion> start_grasp_regions;   ///< the grasp regions at the start (a robot with a gripper)
+  /// with knowledge: where kappa of the start lets the body to carry be put down (world boxes; none in the baseline)
+  std::vector<PlanarBox> start_place_regions;
   /// per trajectory sample, the validity of each start region: with knowledge kappa of the sample (rule 4),
   /// in the baseline, which has no kappa, the start's
   std::vector<std::vector<bool>> region_validity;

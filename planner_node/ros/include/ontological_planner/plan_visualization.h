@@ -23,7 +23,9 @@ geometry_msgs::Quaternion yawQuaternion(double yaw);
  *
  *  - ~scene_markers: the world as it stands: each body (anchored grey, movable blue) with its name, the goal
  *    region, each manipulation region at its owner's pose, green while valid and red while not, with its
- *    name, and the manipulation step in words (during the replay: the explained step under way, "step 2/3:
+ *    name; with a gripper the grasp regions (valid at the start: green, else red), the start's place regions
+ *    of the body to carry (violet cells) and the held body (magenta, "(held)") during the replay; and the
+ *    manipulation step in words (during the replay: the explained step under way, "step 2/3:
  *    push 'car' from car_front - valid_region(...)", else where the guidance leads). Drawn as soon as a scene
  *    is loaded, then at every replay step.
  *  - ~plan_markers: the last plan's tree and the path of the robot and of every body it moved.
@@ -48,11 +50,12 @@ public:
   void showPlan(const core::Scene& scene, const core::PlanResult& result);
 
 private:
-  /** The scene markers at one sample: poses of the bodies, validity of the regions, manipulation step. */
+  /** The scene markers at one sample: poses of the bodies, validity of the regions, manipulation step, the held
+   *  body (-1: none). */
   visualization_msgs::MarkerArray sceneMarkers(const core::Scene& scene, const core::PlanResult& plan,
                                                const std::vector<core::Pose2D>& poses,
                                                const std::vector<bool>& region_validity,
-                                               const std::string& step) const;
+                                               const std::string& step, int held) const;
   visualization_msgs::MarkerArray planMarkers(const core::Scene& scene, const core::PlanResult& result) const;
   visualization_msgs::Marker marker(const std::string& ns, int id, int type) const;
   /** Anchored bodies on /tf_static (when the scene changes), movable ones at poses on /tf. */
