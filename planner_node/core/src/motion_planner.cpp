@@ -297,24 +297,18 @@ void MotionPlanner::describeStart(const PlanningSetup& setup, PlanResult& result
   result.goal_radius = knowledge.task.goal_radius;
   // the reasoner holds the start's world: FormulateOntology (and kappa of the start, with knowledge) sent it
   const auto validity = reasoner_.validRegions();
+  const auto atStart = [&](const RegionModel& region) {
+    const BodyModel& owner = scene_.bodies[region.body];
+    StartRegion start{owner.name, region.element, region.body, region.local,
+                      toWorld({owner.x, owner.y, owner.yaw}, region.local), false};
+    for (const auto& v : validity)
+      start.valid |= v.object == start.object && v.element == start.element && v.valid;
+    return start;
+  };
   for (const auto& region : knowledge.regions)
-  {
-    const BodyModel& owner = scene_.bodies[region.body];
-    StartRegion start{owner.name, region.element, region.body, region.local,
-                      toWorld({owner.x, owner.y, owner.yaw}, region.local), false};
-    for (const auto& v : validity)
-      start.valid |= v.object == start.object && v.element == start.element && v.valid;
-    result.start_regions.push_back(start);
-  }
+    result.start_regions.push_back(atStart(region));
   for (const auto& region : knowledge.grasp_regions)
-  {
-    const BodyModel& owner = scene_.bodies[region.body];
-    StartRegion start{owner.name, region.element, region.body, region.local,
-                      toWorld({owner.x, owner.y, owner.yaw}, region.local), false};
-    for (const auto& v : validity)
-      start.valid |= v.object == start.object && v.element == start.element && v.valid;
-    result.start_grasp_regions.push_back(start);
-  }
+    result.start_grasp_regions.push_back(atStart(region));
   if (const auto kappa = setup.propagator().knowledgeOf(setup.initialState().get()))
     result.start_place_regions = kappa->place_regions;
 }

@@ -130,33 +130,30 @@ visualization_msgs::MarkerArray PlanVisualization::sceneMarkers(const core::Scen
   goal.color = kGoal;
   markers.markers.push_back(goal);
   label("goal_label", 0, "goal", scene.goal_x, scene.goal_y, 0.05);
-  for (size_t r = 0; r < plan.start_regions.size(); ++r)
-  {
-    const auto& region = plan.start_regions[r];
+  // a flat box of a region at its owner's pose, at height z, green while valid, red while not; returns where it lies
+  const auto region_box = [&](const std::string& ns, size_t r, const core::StartRegion& region, bool valid, double z) {
     const core::PlanarBox box = core::toWorld(poses[region.body], region.local);
-    auto m = marker("manipulation_regions", static_cast<int>(r), visualization_msgs::Marker::CUBE);
-    m.pose.position = point(box.cx, box.cy, 0.005);
+    auto m = marker(ns, static_cast<int>(r), visualization_msgs::Marker::CUBE);
+    m.pose.position = point(box.cx, box.cy, z);
     m.pose.orientation = yawQuaternion(box.yaw);
     m.scale.x = 2 * box.hx;
     m.scale.y = 2 * box.hy;
     m.scale.z = 0.01;
-    m.color = region_validity[r] ? kValid : kInvalid;
+    m.color = valid ? kValid : kInvalid;
     markers.markers.push_back(m);
+    return box;
+  };
+  for (size_t r = 0; r < plan.start_regions.size(); ++r)
+  {
+    const auto& region = plan.start_regions[r];
+    const auto box = region_box("manipulation_regions", r, region, region_validity[r], 0.005);
     label("region_labels", static_cast<int>(r), region.element + (region_validity[r] ? "" : " (not valid)"), box.cx,
           box.cy, 0.04);
   }
   for (size_t r = 0; r < plan.start_grasp_regions.size(); ++r)  // drawn at their owners' poses, valid at the start
   {
     const auto& region = plan.start_grasp_regions[r];
-    const core::PlanarBox box = core::toWorld(poses[region.body], region.local);
-    auto m = marker("grasp_regions", static_cast<int>(r), visualization_msgs::Marker::CUBE);
-    m.pose.position = point(box.cx, box.cy, 0.012);
-    m.pose.orientation = yawQuaternion(box.yaw);
-    m.scale.x = 2 * box.hx;
-    m.scale.y = 2 * box.hy;
-    m.scale.z = 0.005;
-    m.color = region.valid ? kValid : kInvalid;
-    markers.markers.push_back(m);
+    const auto box = region_box("grasp_regions", r, region, region.valid, 0.012);
     label("grasp_region_labels", static_cast<int>(r), "grasp " + region.element, box.cx, box.cy, 0.06);
   }
   if (!plan.start_place_regions.empty())  // one list: a body can have hundreds of free floor cells
