@@ -44,6 +44,27 @@ TEST(Knowledge, TheGripperAndItsGraspRegionsComeFromTheOwl)
   EXPECT_EQ(niche_room.setup->spaceInformation()->getControlSpace()->getDimension(), 3u);
 }
 
+TEST(Knowledge, AScenesObjectGoalMustBeTheOnesOfItsOwl)
+{
+  const auto errorOf = [](const std::string& file) -> std::string {
+    const Scene scene = loadScene(kSource + "/test/scenes/bad/" + file);
+    try
+    {
+      formulateOntology(reasoner(), scene);
+    }
+    catch (const SceneError& e)
+    {
+      return e.what();
+    }
+    return "";
+  };
+  const std::string radius = errorOf("goal_object_other_radius.yaml");
+  EXPECT_NE(radius.find("goal_object_other_radius.yaml: goal.radius 0.500000 differs from the regionRadius 0.350000"),
+            std::string::npos) << radius;
+  const std::string object = errorOf("goal_object_not_in_owl.yaml");
+  EXPECT_NE(object.find("goal.object: the scene asks for 'crate_1', the GoalState of"), std::string::npos) << object;
+}
+
 TEST(Kappa, TheCrateOnTheGoalIsToBeCarriedToFreeFloorOutsideTheNiche)
 {
   PushExperiment experiment(true, niche());

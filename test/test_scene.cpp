@@ -72,6 +72,23 @@ TEST(Scene, PhysicsDefaultsHoldUnlessGiven)
   EXPECT_EQ(scene.physics.solver_iterations, PhysicsSettings().solver_iterations);
   expectContains(errorOf("bad_solver_iterations.yaml"), "physics: friction >= 0");
 }
+TEST(Scene, AGoalForAnObjectLoads)
+{
+  const Scene scene = loadScene(kSource + "/scenes/carry_to_target/scene.yaml");
+  EXPECT_EQ(scene.goal_object, "crate_1");
+  EXPECT_DOUBLE_EQ(scene.goal_object_radius, 0.35);
+  EXPECT_DOUBLE_EQ(scene.goal_x, 1.8);
+  EXPECT_TRUE(scene.initialWorldFacts().has_bounds);
+  EXPECT_TRUE(loadScene(kSource + "/scenes/paper_room/scene.yaml").goal_object.empty());
+}
+TEST(Scene, AGoalForAnUnknownObject)
+{
+  for (const char* part : {"goal_object_unknown.yaml", "goal.object: 'crate_9' is not a body of the scene"})
+    expectContains(errorOf("goal_object_unknown.yaml"), part);
+}
+TEST(Scene, AGoalForAnAnchoredObject) { expectContains(errorOf("goal_object_anchored.yaml"), "goal.object: 'wall_east' is anchored"); }
+TEST(Scene, AnObjectsTargetOutsideTheBounds) { expectContains(errorOf("goal_object_outside_bounds.yaml"), "goal.position: outside the world bounds"); }
+TEST(Scene, AnObjectsGoalWithoutRadius) { expectContains(errorOf("goal_object_no_radius.yaml"), "radius"); }
 TEST(Scene, YamlSyntaxError) { expectContains(errorOf("syntax_error.yaml"), "YAML syntax error"); }
 TEST(Scene, MissingOwl) { expectContains(errorOf("missing_owl.yaml"), "nowhere.owl"); }
 TEST(Scene, DuplicateBody) { expectContains(errorOf("duplicate_body.yaml"), "body 'wall_north': appears twice"); }
