@@ -27,7 +27,17 @@ void KnowledgeControlSampler::sampleVelocity(ompl::control::Control* control)
 
 void KnowledgeControlSampler::sample(ompl::control::Control* control)
 {
-  sampleVelocity(control);
+  if (!(rng_.uniform01() < heading_bias_))
+  {
+    sampleVelocity(control);
+    return;
+  }
+  // no state to guide from (SST): a control that follows the guidance from whichever state it is propagated
+  double* u = control->as<ompl::control::RealVectorControlSpace::ControlType>()->values;
+  u[0] = KnowledgePropagator::kFollowGuidance;
+  u[1] = rng_.uniformReal(-heading_spread_, heading_spread_);
+  if (gripper_)
+    u[2] = gripperValueOf(GripperCommand::Keep);
 }
 
 void KnowledgeControlSampler::sample(ompl::control::Control* control, const ompl::base::State* state)

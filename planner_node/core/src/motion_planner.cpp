@@ -323,6 +323,7 @@ void MotionPlanner::setUpProblem(PlanningSetup& setup, const PlanRequest& reques
   if (setup.instantiator())
   {
     const KnowledgeGoal* guidance = goal.get();  // owned by the problem definition, which outlives the planner
+    setup.followGuidance(guidance);
     const double speed = setup.knowledge().task.max_speed, bias = request.parameters.heading_bias;
     const double spread = request.parameters.heading_spread;
     si->getControlSpace()->setControlSamplerAllocator(
@@ -387,6 +388,8 @@ std::string MotionPlanner::resimulate(const PlanRequest& request, const Abstract
   PlanningSetup fresh(scene_, reasoner_, optionsOf(request), knowledge);
   const auto& si = fresh.spaceInformation();
   KnowledgeGoal goal(si, fresh, request.seed);
+  if (fresh.instantiator())
+    fresh.followGuidance(&goal);
   ompl::base::ScopedState<> state = fresh.initialState();
   ompl::base::ScopedState<> next(si->getStateSpace());
   const double step = si->getPropagationStepSize();

@@ -13,8 +13,9 @@ namespace ontological_planner::core
  * body occupying the goal, along the push, then to the goal), turned by up to heading_spread and at
  * kMinSpeedFraction to 1 of the robot's speed; otherwise, and whenever no state is given, it is drawn
  * uniformly from the control bounds as in the baseline. KPIECE1 draws from it directly; PDST, RRT and EST
- * through their directed control sampler, which passes the state; SST samples controls without a state,
- * so it never gets guided controls.
+ * through their directed control sampler, which passes the state; SST samples controls without a state: with
+ * probability heading_bias it gets a control that follows the guidance (KnowledgePropagator::kFollowGuidance,
+ * turned by up to heading_spread), which the propagator resolves against each state it propagates.
  *
  * With a gripper, a guided control carries KnowledgeGoal::gripperCommand (grasp in the grasp region, release
  * in the place region); every other control keeps the gripper as it is: with knowledge no grasp or release is

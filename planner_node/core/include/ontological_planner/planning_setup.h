@@ -66,6 +66,8 @@ public:
   /** \brief nullptr in the baseline. */
   KnowledgeInstantiator* instantiator() { return instantiator_.get(); }
   const KnowledgePropagator& propagator() const { return *propagator_; }
+  /** \brief What the propagator's controls that follow the guidance follow (KnowledgeGoal of this setup). */
+  void followGuidance(const StateGuidance* guidance) { propagator_->setGuidance(guidance); }
   /** \brief A state holding the scene's initial world. */
   ompl::base::ScopedState<> initialState() const;
 
