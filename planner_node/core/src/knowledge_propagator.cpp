@@ -77,7 +77,7 @@ void KnowledgePropagator::propagate(const ompl::base::State* state, const ompl::
   if (std::isnan(u[0]))  // follows the guidance from this state
   {
     const auto heading = guidance_ ? guidance_->heading(state) : std::nullopt;
-    const double c = std::cos(u[1]), s = std::sin(u[1]), speed = knowledge_.task.max_speed;
+    const double c = std::cos(u[1]), s = std::sin(u[1]), speed = kFollowSpeedFraction * knowledge_.task.max_speed;
     vx = heading ? speed * (c * (*heading)[0] - s * (*heading)[1]) : 0.0;
     vy = heading ? speed * (s * (*heading)[0] + c * (*heading)[1]) : 0.0;
     gripper = guidance_ && physics_.hasGripper() ? guidance_->gripperCommand(state) : GripperCommand::Keep;
