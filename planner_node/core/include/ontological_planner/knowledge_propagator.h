@@ -66,9 +66,9 @@ public:
  * baseline a grasp with nothing to grasp does nothing and release is allowed anywhere.
  *
  * A control whose first value is kFollowGuidance (NaN; KnowledgeControlSampler draws them for SST, whose
- * control sampling sees no state) follows the guidance: at every step its velocity is kFollowSpeedFraction of the robot's speed along
- * StateGuidance::heading of the state at hand, turned by its second value (rad), and its gripper command the
- * guidance's. Re-simulating it from the same states gives the same motion.
+ * control sampling sees no state) follows the guidance: at every step its velocity is kFollowSpeedFraction of
+ * the robot's speed along StateGuidance::heading of the state at hand, turned by its second value (rad), and
+ * its gripper command the guidance's. Re-simulating it from the same states gives the same motion.
  */
 class KnowledgePropagator : public ompl::control::StatePropagator
 {
@@ -85,8 +85,8 @@ public:
 
   /** \brief The first value of a control that follows the guidance. */
   static constexpr double kFollowGuidance = std::numeric_limits<double>::quiet_NaN();
-  /** \brief Its speed, as a fraction of the robot's: the middle of the guided controls' range (KnowledgeControlSampler). */
-  static constexpr double kFollowSpeedFraction = 0.75;
+  /** \brief Its speed, as a fraction of the robot's (3/4 made SST slower to solve chain_2: 9 of 10 seeds). */
+  static constexpr double kFollowSpeedFraction = 1.0;
 
   /** \brief kappa of a state (nullptr in the baseline). */
   std::shared_ptr<const InstantiatedKnowledge> knowledgeOf(const ompl::base::State* state) const;
