@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <fstream>
+
 using namespace ontological_planner::core;
 
 namespace
@@ -89,6 +92,18 @@ TEST(Scene, AGoalForAnUnknownObject)
 TEST(Scene, AGoalForAnAnchoredObject) { expectContains(errorOf("goal_object_anchored.yaml"), "goal.object: 'wall_east' is anchored"); }
 TEST(Scene, AnObjectsTargetOutsideTheBounds) { expectContains(errorOf("goal_object_outside_bounds.yaml"), "goal.position: outside the world bounds"); }
 TEST(Scene, AnObjectsGoalWithoutRadius) { expectContains(errorOf("goal_object_no_radius.yaml"), "radius"); }
+TEST(Scene, AbsolutePathsAreTakenAsTheyAre)
+{
+  const std::string dir = ::testing::TempDir() + "/absolute_scene";
+  ASSERT_EQ(std::system(("mkdir -p " + dir).c_str()), 0);
+  std::ofstream(dir + "/scene.yaml") << "name: absolute\nontology: " << kSource << "/scenes/paper_room/paper_room.owl\n"
+                                     << "bounds: {x: [-3.5, 3.5], y: [-2.5, 2.5]}\ngoal: [1.2, 0.6]\nbodies:\n"
+                                     << "  - {name: robot, urdf: " << kSource << "/scenes/models/robot.urdf, pose: [0, 0, 0]}\n";
+  const Scene scene = loadScene(dir + "/scene.yaml");
+  EXPECT_EQ(scene.owl_file, kSource + "/scenes/paper_room/paper_room.owl");
+  EXPECT_EQ(scene.bodies.at(0).urdf_file, kSource + "/scenes/models/robot.urdf");
+  EXPECT_DOUBLE_EQ(scene.bodies.at(0).shape.radius, 0.2);
+}
 TEST(Scene, YamlSyntaxError) { expectContains(errorOf("syntax_error.yaml"), "YAML syntax error"); }
 TEST(Scene, MissingOwl) { expectContains(errorOf("missing_owl.yaml"), "nowhere.owl"); }
 TEST(Scene, DuplicateBody) { expectContains(errorOf("duplicate_body.yaml"), "body 'wall_north': appears twice"); }

@@ -77,6 +77,9 @@ AbstractKnowledge formulateOntology(Reasoner& reasoner, const Scene& scene)
                        " differs from the regionRadius " + std::to_string(k.task.goal_radius) + " of the GoalRegion in " +
                        scene.owl_file);
     k.goal_object = indexOf(scene, scene.goal_object, "goal object");
+    if (*k.goal_object == k.robot)
+      throw SceneError(scene_file + ": goal.object: '" + scene.goal_object +
+                       "' is the robot: a goal for the robot is goal: [x, y]");
   }
   return k;
 }

@@ -211,6 +211,12 @@ YAML::Node readYaml(const std::string& file)
   }
 }
 
+/** A path of the scene file: absolute as it is, relative from the scene's directory. */
+std::string relativeTo(const std::string& directory, const std::string& path)
+{
+  return !path.empty() && path.front() == '/' ? path : directory + "/" + path;
+}
+
 void readBounds(const YAML::Node& root, const std::string& file, Scene& scene)
 {
   const YAML::Node bounds = root["bounds"];
@@ -291,7 +297,7 @@ void readBodies(const YAML::Node& root, const std::string& file, Scene& scene)
     const std::string named = "body '" + body.name + "'";
     if (!names.insert(body.name).second)
       fail(file, named, "appears twice");
-    body.urdf_file = scene.directory + "/" + required<std::string>(bodies[i], "urdf", file, named);
+    body.urdf_file = relativeTo(scene.directory, required<std::string>(bodies[i], "urdf", file, named));
     readPose(bodies[i], file, named, body);
     if (!inBounds(scene, body.x, body.y))
       fail(file, named, "pose outside the world bounds");
@@ -308,7 +314,7 @@ Scene loadScene(const std::string& file)
   scene.file = file;
   scene.directory = directoryOf(file);
   scene.name = required<std::string>(root, "name", file, "scene");
-  scene.owl_file = scene.directory + "/" + required<std::string>(root, "ontology", file, "scene");
+  scene.owl_file = relativeTo(scene.directory, required<std::string>(root, "ontology", file, "scene"));
   if (!std::ifstream(scene.owl_file).good())
     fail(file, "ontology", "OWL file '" + scene.owl_file + "' not found");
   readBounds(root, file, scene);
