@@ -39,6 +39,20 @@ const std::string& textOf(const PrologValue& value)
   const auto* s = std::get_if<std::string>(&value);
   return s ? *s : empty;
 }
+
+/** A manipulation or grasp region (object frame) as its message. */
+ManipulationRegion regionMessage(const core::ManipulationRegion& r)
+{
+  ManipulationRegion m;
+  m.object = r.object;
+  m.element = r.element;
+  m.cx = r.local.cx;
+  m.cy = r.local.cy;
+  m.yaw = r.local.yaw;
+  m.hx = r.local.hx;
+  m.hy = r.local.hy;
+  return m;
+}
 }  // namespace
 
 ReasonerServices::ReasonerServices(ros::NodeHandle& nh)
@@ -293,17 +307,7 @@ bool ReasonerServices::manipulationRegions(ManipulationRegions::Request&, Manipu
 {
   return answer(res, "manipulation_regions", [&] {
     for (const auto& r : reasoner_->manipulationRegions())
-    {
-      ManipulationRegion m;
-      m.object = r.object;
-      m.element = r.element;
-      m.cx = r.local.cx;
-      m.cy = r.local.cy;
-      m.yaw = r.local.yaw;
-      m.hx = r.local.hx;
-      m.hy = r.local.hy;
-      res.regions.push_back(m);
-    }
+      res.regions.push_back(regionMessage(r));
   });
 }
 
@@ -311,17 +315,7 @@ bool ReasonerServices::graspRegions(GraspRegions::Request&, GraspRegions::Respon
 {
   return answer(res, "grasp_regions", [&] {
     for (const auto& r : reasoner_->graspRegions())
-    {
-      ManipulationRegion m;
-      m.object = r.object;
-      m.element = r.element;
-      m.cx = r.local.cx;
-      m.cy = r.local.cy;
-      m.yaw = r.local.yaw;
-      m.hx = r.local.hx;
-      m.hy = r.local.hy;
-      res.regions.push_back(m);
-    }
+      res.regions.push_back(regionMessage(r));
   });
 }
 

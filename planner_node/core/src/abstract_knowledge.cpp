@@ -26,7 +26,9 @@ size_t indexOf(const Scene& scene, const std::string& name, const char* what)
 }
 }  // namespace
 
-std::vector<size_t> AbstractKnowledge::regionsOf(size_t body) const
+namespace
+{
+std::vector<size_t> indicesOwnedBy(const std::vector<RegionModel>& regions, size_t body)
 {
   std::vector<size_t> result;
   for (size_t r = 0; r < regions.size(); ++r)
@@ -34,15 +36,11 @@ std::vector<size_t> AbstractKnowledge::regionsOf(size_t body) const
       result.push_back(r);
   return result;
 }
+}  // namespace
 
-std::vector<size_t> AbstractKnowledge::graspRegionsOf(size_t body) const
-{
-  std::vector<size_t> result;
-  for (size_t r = 0; r < grasp_regions.size(); ++r)
-    if (grasp_regions[r].body == body)
-      result.push_back(r);
-  return result;
-}
+std::vector<size_t> AbstractKnowledge::regionsOf(size_t body) const { return indicesOwnedBy(regions, body); }
+
+std::vector<size_t> AbstractKnowledge::graspRegionsOf(size_t body) const { return indicesOwnedBy(grasp_regions, body); }
 
 AbstractKnowledge formulateOntology(Reasoner& reasoner, const Scene& scene)
 {

@@ -35,32 +35,30 @@ bool CarryGuidance::pushed(size_t body, const std::vector<Pose2D>& poses, const 
 
 bool CarryGuidance::nearestInSight(const Pose2D& body, const std::vector<PlanarBox>& places, PlanarBox& place) const
 {
-  std::vector<std::pair<double, size_t>> by_distance;
-  by_distance.reserve(places.size());
-  for (size_t i = 0; i < places.size(); ++i)
-    by_distance.emplace_back(std::hypot(places[i].cx - body.x, places[i].cy - body.y), i);
-  std::sort(by_distance.begin(), by_distance.end());
-  for (const auto& [distance, i] : by_distance)
+  // nearest first, one at a time: the nearest is mostly in sight, so most calls look at every place once
+  std::vector<char> tried(places.size(), 0);
+  for (size_t round = 0; round < places.size(); ++round)
   {
+    size_t nearest = places.size();
+    double nearest_distance = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < places.size(); ++i)
+      if (const double d = std::hypot(places[i].cx - body.x, places[i].cy - body.y); !tried[i] && d < nearest_distance)
+      {
+        nearest = i;
+        nearest_distance = d;
+      }
+    tried[nearest] = 1;
     bool in_sight = true;
     for (const auto& obstacle : anchored_)  // one the body already reaches into cannot tell a way from another
       in_sight = in_sight && (pointInBox(body.x, body.y, obstacle) ||
-                              !segmentCrossesBox(body.x, body.y, places[i].cx, places[i].cy, obstacle));
+                              !segmentCrossesBox(body.x, body.y, places[nearest].cx, places[nearest].cy, obstacle));
     if (in_sight)
     {
-      place = places[i];
+      place = places[nearest];
       return true;
     }
   }
   return false;
-}
-
-double CarryGuidance::robotToGraspRegion(const std::vector<Pose2D>& poses, size_t region) const
-{
-  const Pose2D& robot = poses[knowledge_.robot];
-  const RegionModel& model = knowledge_.grasp_regions[region];
-  const PlanarBox box = toWorld(poses[model.body], model.local);
-  return pointInBox(robot.x, robot.y, box) ? 0.0 : std::hypot(robot.x - box.cx, robot.y - box.cy);
 }
 
 bool CarryGuidance::objectInTarget(const std::vector<Pose2D>& poses, std::optional<size_t> held) const
@@ -85,9 +83,9 @@ std::optional<CarryGuidance::Carry> CarryGuidance::carry(const std::vector<Pose2
       return std::nullopt;
     double nearest = std::numeric_limits<double>::infinity();
     for (const size_t r : knowledge_.graspRegionsOf(result.body))
-      if (r < kappa.grasp_valid.size() && kappa.grasp_valid[r] && robotToGraspRegion(poses, r) < nearest)
+      if (r < kappa.grasp_valid.size() && kappa.grasp_valid[r] && robotToRegion(knowledge_, poses, knowledge_.grasp_regions[r]) < nearest)
       {
-        nearest = robotToGraspRegion(poses, r);
+        nearest = robotToRegion(knowledge_, poses, knowledge_.grasp_regions[r]);
         result.grasp_region = r;
       }
     if (!result.grasp_region)
@@ -108,7 +106,7 @@ std::optional<CarryGuidance::Carry> CarryGuidance::carry(const std::vector<Pose2
   result.cost = carry + after + kPhaseCost;
   if (result.held)
     return result;
-  result.cost += robotToGraspRegion(poses, *result.grasp_region) + kPhaseCost;
+  result.cost += robotToRegion(knowledge_, poses, knowledge_.grasp_regions[*result.grasp_region]) + kPhaseCost;
   // pushes that clear the goal (the task planner's, or rule 7's), where they are cheaper, are the way
   if (knowledge_.goal_object != result.body && pushed(result.body, poses, kappa) &&
       push_.goalDistance(poses, kappa) <= result.cost)

@@ -1,5 +1,7 @@
 #include "ontological_planner/knowledge_rules.h"
 
+#include <cmath>
+
 namespace ontological_planner::core
 {
 namespace
@@ -58,6 +60,13 @@ bool placeAllowed(const InstantiatedKnowledge& kappa, size_t body, double x, dou
     if (pointInBox(x, y, region))
       return true;
   return false;
+}
+
+double robotToRegion(const AbstractKnowledge& k, const std::vector<Pose2D>& poses, const RegionModel& region)
+{
+  const Pose2D& robot = poses[k.robot];
+  const PlanarBox box = toWorld(poses[region.body], region.local);
+  return pointInBox(robot.x, robot.y, box) ? 0.0 : std::hypot(robot.x - box.cx, robot.y - box.cy);
 }
 
 std::optional<size_t> constrainedGoalOccupant(const AbstractKnowledge& k, const InstantiatedKnowledge& kappa)

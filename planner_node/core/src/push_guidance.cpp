@@ -77,10 +77,7 @@ bool PushGuidance::pushObstructed(const std::vector<Pose2D>& poses, const Instan
 
 double PushGuidance::robotToRegion(const std::vector<Pose2D>& poses, size_t region) const
 {
-  const Pose2D& robot = poses[knowledge_.robot];
-  const RegionModel& model = knowledge_.regions[region];
-  const PlanarBox box = toWorld(poses[model.body], model.local);
-  return pointInBox(robot.x, robot.y, box) ? 0.0 : std::hypot(robot.x - box.cx, robot.y - box.cy);
+  return core::robotToRegion(knowledge_, poses, knowledge_.regions[region]);
 }
 
 double PushGuidance::pushCost(const std::vector<Pose2D>& poses, size_t region) const

@@ -62,8 +62,6 @@ private:
   bool pushed(size_t body, const std::vector<Pose2D>& poses, const InstantiatedKnowledge& kappa) const;
   /** The nearest of places whose centre body can be carried to straight, past the anchored bodies; false if none. */
   bool nearestInSight(const Pose2D& body, const std::vector<PlanarBox>& places, PlanarBox& place) const;
-  /** Distance of the robot to grasp region r of K at poses (0 inside). */
-  double robotToGraspRegion(const std::vector<Pose2D>& poses, size_t region) const;
 
   const Scene& scene_;
   const AbstractKnowledge& knowledge_;

@@ -71,6 +71,9 @@ bool graspAllowed(const AbstractKnowledge& k, const InstantiatedKnowledge& kappa
 /** \brief The place rule: the held body may be put down only with its centre (x, y) inside one of its place regions. */
 bool placeAllowed(const InstantiatedKnowledge& kappa, size_t body, double x, double y);
 
+/** \brief Distance of the robot to the world box of region (of K's regions or grasp regions) at poses (0 inside). */
+double robotToRegion(const AbstractKnowledge& k, const std::vector<Pose2D>& poses, const RegionModel& region);
+
 /** \brief The body occupying the goal region that is constraint-oriented, if any. */
 std::optional<size_t> constrainedGoalOccupant(const AbstractKnowledge& k, const InstantiatedKnowledge& kappa);
 
