@@ -259,6 +259,35 @@ TEST(MotionPlanner, RacingInstancesAnswerWithTheWinnersSeed)
   EXPECT_EQ(planner.plan(request).seed, 3u);
 }
 
+TEST(MotionPlanner, ARacingAnswerIsTheRunOfOneInstanceWithItsSeed)
+{
+  // the answer names its seed: one instance planning with that seed must give the same tree and path
+  ASSERT_TRUE(odeRandomPerThread());
+  const Scene clutter = loadScene(kSource + "/scenes/clutter_8/scene.yaml");
+  MotionPlanner planner(clutter, reasoner());
+  for (const std::string name : {"RRT", "KPIECE1", "PDST"})
+    for (const bool knowledge : {true, false})
+      for (const unsigned int seed : {1u, 4u})
+      {
+        PlanRequest request;
+        request.planner = name;
+        request.use_knowledge = knowledge;
+        request.seed = seed;
+        request.parameters.threads = 2;
+        const auto raced = planner.plan(request);
+        ASSERT_TRUE(raced.success) << name << " seed " << seed << ": " << raced.message;
+        request.parameters.threads = 1;
+        request.seed = raced.seed;
+        const auto alone = planner.plan(request);
+        ASSERT_TRUE(alone.success) << name << " seed " << raced.seed << ": " << alone.message;
+        EXPECT_EQ(raced.tree_states, alone.tree_states) << name << (knowledge ? " knowledge" : " baseline")
+                                                        << " seed " << raced.seed;
+        ASSERT_EQ(raced.trajectory.size(), alone.trajectory.size()) << name << " seed " << raced.seed;
+        for (size_t i = 0; i < alone.trajectory.size(); ++i)
+          ASSERT_EQ(raced.trajectory[i][raced.robot].x, alone.trajectory[i][raced.robot].x);
+      }
+}
+
 TEST(MotionPlanner, WorldsSteppedAtOnceInTwoThreadsHaveTheirOwnFutures)
 {
   // each world alone, then both at once, five times: QuickStep's random reordering must not mix them

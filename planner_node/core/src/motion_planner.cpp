@@ -337,6 +337,17 @@ void MotionPlanner::setUpProblem(PlanningSetup& setup, const PlanRequest& reques
   objective->setCostThreshold(ompl::base::Cost(std::numeric_limits<double>::infinity()));
   ss.setOptimizationObjective(objective);
   ss.setup();
+  allocateSamplers(ss);
+}
+
+void MotionPlanner::allocateSamplers(ompl::control::SimpleSetup& ss)
+{
+  // The planners allocate their samplers at the start of solve(), drawing the samplers' seeds from OMPL's one
+  // global seed sequence. Racing instances would draw them in the order the scheduler sets, after the last
+  // instance re-seeded that sequence. A solve() that may not grow the tree allocates them here, right after
+  // this instance's seed, so that instance i plans as a run of one instance with its seed does.
+  ss.getPlanner()->solve(ompl::base::PlannerTerminationCondition([] { return true; }));
+  ss.getProblemDefinition()->clearSolutionPaths();
 }
 
 ompl::base::PlannerStatus MotionPlanner::growTree(PlanningSetup& setup, const PlanRequest& request,

@@ -150,6 +150,8 @@ private:
   void describeStart(const PlanningSetup& setup, PlanResult& result);
   /** The OMPL problem: start, goal region (KnowledgeGoal), guided controls with knowledge, planner, objective. */
   static void setUpProblem(PlanningSetup& setup, const PlanRequest& request);
+  /** Has the planner allocate its samplers now, while OMPL's seed sequence is this instance's alone. */
+  static void allocateSamplers(ompl::control::SimpleSetup& ss);
   /** One planner instance's run on its own setup: grows the tree, and re-simulates and explains a solution;
    *  stops early when stop() turns true (another instance has won). */
   void runInstance(PlanningSetup& setup, const PlanRequest& request, const std::function<bool()>& stop,
