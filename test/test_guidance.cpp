@@ -129,7 +129,7 @@ TEST(KnowledgeControlSampler, FollowsTheHeadingAsOftenAsItsBiasSays)
   ompl::control::Control* control = space->allocControl();
   const double spread = PlannerParameters().heading_spread;
   const auto fraction_following = [&](double bias, bool with_state) {
-    KnowledgeControlSampler sampler(space.get(), g.goal, speed, bias, spread);
+    KnowledgeControlSampler sampler(space.get(), g.goal, speed, bias, 0.0, spread);
     int following = 0;
     for (int i = 0; i < 1000; ++i)
     {
@@ -151,9 +151,10 @@ TEST(KnowledgeControlSampler, FollowsTheHeadingAsOftenAsItsBiasSays)
   const double half = fraction_following(0.5, true);
   EXPECT_GT(half, 0.45);
   EXPECT_LT(half, 0.65);
-  // no state (SST): as often as the bias says, a control that follows the guidance wherever it is propagated
+  // no state (SST): as often as follow_bias says (heading_bias is for controls from a state), a control that
+  // follows the guidance wherever it is propagated
   int deferred = 0;
-  KnowledgeControlSampler stateless(space.get(), g.goal, speed, 0.5, spread);
+  KnowledgeControlSampler stateless(space.get(), g.goal, speed, 1.0, 0.5, spread);
   for (int i = 0; i < 1000; ++i)
   {
     stateless.sample(control);

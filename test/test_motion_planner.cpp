@@ -330,6 +330,11 @@ TEST(MotionPlanner, BadRequestsGetAMessage)
   EXPECT_FALSE(result.success);
   EXPECT_NE(result.message.find("heading_bias"), std::string::npos) << result.message;
   request.parameters.heading_bias = 0.6;
+  request.parameters.follow_bias = -0.1;
+  result = planner.plan(request);
+  EXPECT_FALSE(result.attempted);
+  EXPECT_NE(result.message.find("follow_bias must be a probability"), std::string::npos) << result.message;
+  request.parameters.follow_bias = 0.6;
   request.parameters.propagation_step = 0.015;
   result = planner.plan(request);
   EXPECT_FALSE(result.success);

@@ -7,12 +7,14 @@
 namespace ontological_planner::core
 {
 KnowledgeControlSampler::KnowledgeControlSampler(const ompl::control::ControlSpace* space, const KnowledgeGoal& goal,
-                                                 double max_speed, double heading_bias, double heading_spread)
+                                                 double max_speed, double heading_bias, double follow_bias,
+                                                 double heading_spread)
   : ompl::control::ControlSampler(space)
   , uniform_(space->allocDefaultControlSampler())
   , goal_(goal)
   , max_speed_(max_speed)
   , heading_bias_(heading_bias)
+  , follow_bias_(follow_bias)
   , heading_spread_(heading_spread)
   , gripper_(space->getDimension() > 2)
 {
@@ -27,7 +29,7 @@ void KnowledgeControlSampler::sampleVelocity(ompl::control::Control* control)
 
 void KnowledgeControlSampler::sample(ompl::control::Control* control)
 {
-  if (!(rng_.uniform01() < heading_bias_))
+  if (!(rng_.uniform01() < follow_bias_))
   {
     sampleVelocity(control);
     return;

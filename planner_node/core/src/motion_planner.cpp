@@ -113,6 +113,8 @@ std::optional<std::string> requestProblem(const PlanRequest& request)
     return "time_limit must be a positive number of seconds, got " + std::to_string(request.time_limit);
   if (!(request.parameters.heading_bias >= 0.0 && request.parameters.heading_bias <= 1.0))
     return "heading_bias must be a probability in [0, 1], got " + std::to_string(request.parameters.heading_bias);
+  if (!(request.parameters.follow_bias >= 0.0 && request.parameters.follow_bias <= 1.0))
+    return "follow_bias must be a probability in [0, 1], got " + std::to_string(request.parameters.follow_bias);
   if (!(request.parameters.heading_spread >= 0.0 && request.parameters.heading_spread <= M_PI))
     return "heading_spread must be an angle in [0, pi] rad, got " + std::to_string(request.parameters.heading_spread);
   if (request.seed == 0)
@@ -324,12 +326,12 @@ void MotionPlanner::setUpProblem(PlanningSetup& setup, const PlanRequest& reques
   {
     const KnowledgeGoal* guidance = goal.get();  // owned by the problem definition, which outlives the planner
     setup.followGuidance(guidance);
-    const double speed = setup.knowledge().task.max_speed, bias = request.parameters.heading_bias;
-    const double spread = request.parameters.heading_spread;
-    si->getControlSpace()->setControlSamplerAllocator(
-        [guidance, speed, bias, spread](const ompl::control::ControlSpace* cs) {
-          return std::make_shared<KnowledgeControlSampler>(cs, *guidance, speed, bias, spread);
-        });
+    const double speed = setup.knowledge().task.max_speed;
+    const PlannerParameters& p = request.parameters;
+    si->getControlSpace()->setControlSamplerAllocator([guidance, speed, p](const ompl::control::ControlSpace* cs) {
+      return std::make_shared<KnowledgeControlSampler>(cs, *guidance, speed, p.heading_bias, p.follow_bias,
+                                                       p.heading_spread);
+    });
   }
   ss.setPlanner(createPlanner(request.planner, si, request.parameters));
   // Algorithm 1 returns the first path to the goal: an infinite cost threshold stops SST there too

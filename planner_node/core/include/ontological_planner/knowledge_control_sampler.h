@@ -14,7 +14,7 @@ namespace ontological_planner::core
  * kMinSpeedFraction to 1 of the robot's speed; otherwise, and whenever no state is given, it is drawn
  * uniformly from the control bounds as in the baseline. KPIECE1 draws from it directly; PDST, RRT and EST
  * through their directed control sampler, which passes the state; SST samples controls without a state: with
- * probability heading_bias it gets a control that follows the guidance (KnowledgePropagator::kFollowGuidance,
+ * probability follow_bias it gets a control that follows the guidance (KnowledgePropagator::kFollowGuidance,
  * turned by up to heading_spread), which the propagator resolves against each state it propagates.
  *
  * With a gripper, a guided control carries KnowledgeGoal::gripperCommand (grasp in the grasp region, release
@@ -25,7 +25,7 @@ class KnowledgeControlSampler : public ompl::control::ControlSampler
 {
 public:
   KnowledgeControlSampler(const ompl::control::ControlSpace* space, const KnowledgeGoal& goal, double max_speed,
-                          double heading_bias, double heading_spread);
+                          double heading_bias, double follow_bias, double heading_spread);
 
   void sample(ompl::control::Control* control) override;
   void sample(ompl::control::Control* control, const ompl::base::State* state) override;
@@ -42,7 +42,8 @@ private:
   ompl::control::ControlSamplerPtr uniform_;
   const KnowledgeGoal& goal_;
   double max_speed_;
-  double heading_bias_;
+  double heading_bias_;    ///< from a state: probability of a control along the guidance's heading
+  double follow_bias_;     ///< without a state: probability of a control that follows the guidance
   double heading_spread_;  ///< rad, largest deviation from the heading
   bool gripper_;           ///< the control has a gripper command
 };

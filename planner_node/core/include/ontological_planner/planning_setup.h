@@ -19,7 +19,8 @@ namespace ontological_planner::core
 struct PlannerParameters
 {
   double goal_bias{0.05};             ///< probability of expanding towards the goal (all five planners)
-  double heading_bias{0.6};           ///< with knowledge: probability that a control follows the guidance
+  double heading_bias{0.9};           ///< with knowledge: probability that a control sampled from a state heads as the guidance says
+  double follow_bias{0.6};            ///< with knowledge: probability that a control sampled without a state (SST) follows the guidance
   double heading_spread{0.35};        ///< rad, largest deviation of a guided control from the heading
   double propagation_step{0.05};      ///< s per propagation step (a multiple of the scene's physics step)
   unsigned int min_control_steps{1};  ///< shortest control duration, in propagation steps
@@ -27,7 +28,8 @@ struct PlannerParameters
   double projection_cell{0.25};       ///< m, cell size of the projection (robot position, push displacement)
   /// planner instances racing on a request (MotionPlanner), each with its own ODE world and seed (seed,
   /// seed + 1, ...); the first exact, re-simulated solution wins. 1: the same seed gives the same tree; more:
-  /// the answer is the winner's (PlanResult::seed names it), and which one wins depends on the scheduler
+  /// the answer is the winner's (PlanResult::seed names it), which one wins depends on the scheduler, and a
+  /// run of 1 thread with the winner's seed gives the same answer
   unsigned int threads{1};
   /** OMPL parameters of the planner by name (its ParamSet, e.g. {"range", "0.5"}), set after the above. */
   std::vector<std::pair<std::string, std::string>> ompl_parameters;
