@@ -43,7 +43,9 @@ boxes_overlap(A, B) :-
     A = box(Ax, Ay, YawA, AHx, AHy),
     B = box(Bx, By, YawB, BHx, BHy),
     % boxes whose circumcircles are apart cannot overlap: most pairs end here, without a sine
-    (Ax-Bx)**2 + (Ay-By)**2 < (sqrt(AHx**2 + AHy**2) + sqrt(BHx**2 + BHy**2))**2,
+    Dx is Ax - Bx, Dy is Ay - By,
+    Reach is sqrt(AHx*AHx + AHy*AHy) + sqrt(BHx*BHx + BHy*BHy),
+    Dx*Dx + Dy*Dy < Reach*Reach,
     forall(member(Axis, [YawA, YawA+pi/2, YawB, YawB+pi/2]),
            overlap_on_axis(A, B, Axis)).
 

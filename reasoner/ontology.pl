@@ -4,6 +4,7 @@
             scene_loaded/1,             % -SceneName
             individual/2,               % ?Name, ?IRI
             individual_of/2,            % ?Name, +ClassLocalName
+            members_of_class/2,         % +ClassLocalName, -Names
             value/3,                    % +Name, +PropertyLocalName, -Value
             related/3                   % ?Name, +PropertyLocalName, ?OtherName
           ]).
@@ -24,7 +25,9 @@ manip_iri(Local, IRI) :-
     atom_concat('https://w3id.org/ontological_planner/manipulation#', Local, IRI).
 
 :- dynamic scene_graph/2.      % scene_graph(Graph, Namespace)
-:- dynamic class_members/2.    % class_members(Class, Names): memo of individual_of/2
+:- dynamic class_members/2.    % class_members(Class, Names): memo of individual_of/2, sorted Names
+:- dynamic class_member/2.     % class_member(Class, Name): the same memo, one fact per member
+:- dynamic class_memoized/1.   % class_memoized(Class): both memos hold Class
 :- dynamic value_memo/3.       % value_memo(Name, Property, some(Value) or none): memo of value/3
 :- dynamic related_memo/3.     % related_memo(Name, Property, Others): memo of related/3
 
@@ -34,6 +37,8 @@ manip_iri(Local, IRI) :-
 %   the TBox), so queries about arbitrary names cannot grow the memos.
 forget_memos :-
     retractall(class_members(_, _)),
+    retractall(class_member(_, _)),
+    retractall(class_memoized(_)),
     retractall(value_memo(_, _, _)),
     retractall(related_memo(_, _, _)).
 
@@ -126,14 +131,20 @@ rdf_resource_of_graph(IRI, Graph) :-
 
 individual_of(Name, Class) :-
     must_be(atom, Class),
-    members_of_class(Class, Names),
-    (   atom(Name)
-    ->  memberchk(Name, Names)
-    ;   member(Name, Names)
+    (   atom(Name), class_memoized(Class)
+    ->  class_member(Class, Name)           % indexed: no copy of the member list per test
+    ;   members_of_class(Class, Names),
+        (   atom(Name)
+        ->  memberchk(Name, Names)
+        ;   member(Name, Names)
+        )
     ).
 
-%   The members of a class are computed once per loaded K (load_ontology/1
-%   and load_scene/1 forget them), as answering them walks the whole scene.
+%!  members_of_class(+Class, -Names) is det.
+%
+%   The scene individuals of Class (local names, an ordered set). They are
+%   computed once per loaded K (load_ontology/1 and load_scene/1 forget
+%   them), as answering them walks the whole scene.
 members_of_class(Class, Names) :-
     (   class_members(Class, Cached)
     ->  Names = Cached
@@ -141,7 +152,9 @@ members_of_class(Class, Names) :-
         findall(N, ( individual(N, IRI), rdfs_individual_of(IRI, ClassIRI) ), Found),
         sort(Found, Names),
         (   known_resource(ClassIRI)
-        ->  assertz(class_members(Class, Names))
+        ->  assertz(class_members(Class, Names)),
+            forall(member(N, Names), assertz(class_member(Class, N))),
+            assertz(class_memoized(Class))
         ;   true
         )
     ).

@@ -54,6 +54,16 @@ test(another_scene_replaces_remembered_answers, [cleanup(load_fixture)]) :-
     \+ related(trolley, hasElement, _),
     findall(N, individual_of(N, 'FixedObject'), Fixed),
     Fixed \== [pillar],
+    \+ individual_of(pillar, 'FixedObject'),
     related(car, hasElement, _).
+test(a_name_is_tested_as_the_class_enumerates_it) :-
+    forall(member(Class, ['ObjectsType', 'FixedObject', 'ManipulatableObject', 'Robot']),
+           (   members_of_class(Class, Members),
+               forall(member(N, [crate, trolley, pillar, gripper_robot, shelf, ufo]),
+                      (   individual_of(N, Class)
+                      ->  memberchk(N, Members)
+                      ;   \+ memberchk(N, Members)
+                      ))
+           )).
 
 :- end_tests(ontology).

@@ -348,9 +348,10 @@ target_term(box(Box), Box).
 
 in_the_way(S, Box, Except, Blockers) :-
     task_knowledge(Robot, _, _, _),
-    findall(B-Anchored, ( world_body(B, _, _, _, Anchored),
+    findall(B-Anchored, ( world_body(B, Pose0, size(Hx, Hy, _), _, Anchored),
                           B \== Robot, \+ memberchk(B, Except),
-                          footprint(S, B, F), boxes_overlap(Box, F) ),
+                          moved_pose(S, B, Pose0, pose(X, Y, Yaw)),
+                          boxes_overlap(Box, box(X, Y, Yaw, Hx, Hy)) ),
             Found),
     forall(member(B-Anchored, Found), \+ always_fixed(B, Anchored)),
     pairs_keys(Found, Blockers).
@@ -391,6 +392,13 @@ body_pose(s(Moved, _, _), Body, Pose) :-
     (   memberchk(Body-P, Moved)
     ->  Pose = P
     ;   world_body(Body, Pose, _, _, _)
+    ).
+
+%   moved_pose(+S, +Body, +WorldPose, -Pose): Body's pose in S, given its pose in the world.
+moved_pose(s(Moved, _, _), Body, WorldPose, Pose) :-
+    (   memberchk(Body-P, Moved)
+    ->  Pose = P
+    ;   Pose = WorldPose
     ).
 
 footprint(S, Body, box(X, Y, Yaw, Hx, Hy)) :-

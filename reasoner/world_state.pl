@@ -7,6 +7,7 @@
             world_bounds/4              % -Xmin, -Ymin, -Xmax, -Ymax
           ]).
 :- use_module(ontology).
+:- use_module(library(ordsets)).
 
 /** <module> Instantiated world facts at time t
 
@@ -84,11 +85,14 @@ validate_world(World) :-
     forall(member(V, [GX, GY]), finite_number(goal, V)),
     non_negative(friction, Mu),
     non_negative(gravity, G),
-    forall(( individual_of(Obj, 'ObjectsType') ; individual_of(Obj, 'Robot') ),
-           (   memberchk(Obj, Names)
-           ->  true
-           ;   existence_error(world_body, Obj)
-           )).
+    members_of_class('ObjectsType', Objects),
+    members_of_class('Robot', Robots),
+    ord_union(Objects, Robots, Required),
+    ord_subtract(Required, Sorted, Missing),
+    (   Missing = [Obj|_]
+    ->  existence_error(world_body, Obj)
+    ;   true
+    ).
 
 validate_body(Body) :-
     (   Body = body(Name, pose(X, Y, Yaw), size(Hx, Hy, Hz), Mass, Anchored)
@@ -100,13 +104,26 @@ validate_body(Body) :-
     ->  true
     ;   existence_error(scene_individual, Name)
     ),
+    (   body_fact_term(Body)
+    ->  true                            % as the current world holds it: its numbers were checked
+    ;   validate_numbers(Name, X, Y, Yaw, Hx, Hy, Hz, Mass, Anchored)
+    ).
+
+validate_numbers(Name, X, Y, Yaw, Hx, Hy, Hz, Mass, Anchored) :-
     forall(member(V, [X, Y, Yaw]), finite_number(pose(Name), V)),
     forall(member(V, [Hx, Hy, Hz]), positive(size(Name), V)),
     non_negative(mass(Name), Mass),
     must_be(boolean, Anchored).
 
+body_fact_term(body(Name, Pose, Size, Mass, Anchored)) :-
+    atom(Name),
+    body_fact(Name, Pose0, Size0, Mass0, Anchored0),
+    Pose0 == Pose, Size0 == Size, Mass0 == Mass, Anchored0 == Anchored.
+
 finite_number(What, V) :-
-    (   number(V), catch(( V =:= V, abs(V) < inf ), _, fail)
+    (   integer(V)
+    ->  true
+    ;   float(V), float_class(V, Class), Class \== nan, Class \== infinite
     ->  true
     ;   domain_error(finite_number(What), V)
     ).
