@@ -121,7 +121,7 @@ body_fact_term(body(Name, Pose, Size, Mass, Anchored)) :-
     Pose0 == Pose, Size0 == Size, Mass0 == Mass, Anchored0 == Anchored.
 
 finite_number(What, V) :-
-    (   integer(V)
+    (   rational(V)                     % integers too
     ->  true
     ;   float(V), float_class(V, Class), Class \== nan, Class \== infinite
     ->  true
