@@ -169,6 +169,11 @@ class PlannerNode(unittest.TestCase):
             self.assertTrue(response.success, response.message)
             self.check_solution(response)
             self.assertIn(response.seed, (seed, seed + 1))
+            # the answer names its seed: one thread with that seed plans it again
+            alone = self.request("RRT", response.seed)
+            self.assertEqual(alone.tree_states, response.tree_states)
+            self.assertEqual([(p.pose.position.x, p.pose.position.y) for p in alone.robot_path.poses],
+                             [(p.pose.position.x, p.pose.position.y) for p in response.robot_path.poses])
         self.assertEqual(self.request("RRT", 5).seed, 5)
         refused = self.request("RRT", 1, parameters=["threads=0"])
         self.assertFalse(refused.success)
