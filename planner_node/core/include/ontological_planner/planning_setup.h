@@ -19,8 +19,12 @@ namespace ontological_planner::core
 struct PlannerParameters
 {
   double goal_bias{0.05};             ///< probability of expanding towards the goal (all five planners)
-  double heading_bias{0.9};           ///< with knowledge: probability that a control sampled from a state heads as the guidance says
-  double follow_bias{0.6};            ///< with knowledge: probability that a control sampled without a state (SST) follows the guidance
+  /// with knowledge: probability that a control sampled from a state (KPIECE1, RRT, PDST, EST) heads as the
+  /// guidance says at that state
+  double heading_bias{0.9};
+  /// with knowledge: probability that a control sampled without a state (SST) follows the guidance, resolved
+  /// at each state it is propagated from
+  double follow_bias{0.6};
   double heading_spread{0.35};        ///< rad, largest deviation of a guided control from the heading
   double propagation_step{0.05};      ///< s per propagation step (a multiple of the scene's physics step)
   unsigned int min_control_steps{1};  ///< shortest control duration, in propagation steps
