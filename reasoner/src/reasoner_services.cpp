@@ -40,17 +40,24 @@ const std::string& textOf(const PrologValue& value)
   return s ? *s : empty;
 }
 
+/** Sets the box fields (cx, cy, yaw, hx, hy) a message shares with a planar box. */
+template <typename Message>
+void setBox(Message& m, const core::PlanarBox& box)
+{
+  m.cx = box.cx;
+  m.cy = box.cy;
+  m.yaw = box.yaw;
+  m.hx = box.hx;
+  m.hy = box.hy;
+}
+
 /** A manipulation or grasp region (object frame) as its message. */
 ManipulationRegion regionMessage(const core::ManipulationRegion& r)
 {
   ManipulationRegion m;
   m.object = r.object;
   m.element = r.element;
-  m.cx = r.local.cx;
-  m.cy = r.local.cy;
-  m.yaw = r.local.yaw;
-  m.hx = r.local.hx;
-  m.hy = r.local.hy;
+  setBox(m, r.local);
   return m;
 }
 }  // namespace
@@ -292,11 +299,7 @@ bool ReasonerServices::clearingPlan(ClearingPlan::Request&, ClearingPlan::Respon
       m.distance = s.distance;
       m.purpose = s.purpose;
       m.target_is_goal = s.target_is_goal;
-      m.cx = s.target.cx;
-      m.cy = s.target.cy;
-      m.yaw = s.target.yaw;
-      m.hx = s.target.hx;
-      m.hy = s.target.hy;
+      setBox(m, s.target);
       m.cost = s.cost;
       res.steps.push_back(m);
     }
@@ -329,11 +332,7 @@ bool ReasonerServices::placeRegions(PlaceRegions::Request& req, PlaceRegions::Re
       PlaceRegion m;
       m.object = r.object;
       m.kind = r.kind;
-      m.cx = r.box.cx;
-      m.cy = r.box.cy;
-      m.yaw = r.box.yaw;
-      m.hx = r.box.hx;
-      m.hy = r.box.hy;
+      setBox(m, r.box);
       res.regions.push_back(m);
     }
   });
