@@ -244,7 +244,7 @@ TEST(MotionPlanner, RacingInstancesAnswerWithTheWinnersSeed)
   const Scene clutter = loadScene(kSource + "/scenes/clutter_8/scene.yaml");
   MotionPlanner planner(clutter, reasoner());
   PlanRequest request;
-  request.planner = "RRT";
+  request.planner = "KPIECE1";  // RRT grows one tree with all threads (test_batch_rrt)
   request.parameters.threads = 2;
   for (const unsigned int seed : {1u, 2u, 3u, 4u, 5u, 6u})
   {
@@ -265,7 +265,7 @@ TEST(MotionPlanner, ARacingAnswerIsTheRunOfOneInstanceWithItsSeed)
   ASSERT_TRUE(odeRandomPerThread());
   const Scene clutter = loadScene(kSource + "/scenes/clutter_8/scene.yaml");
   MotionPlanner planner(clutter, reasoner());
-  for (const std::string name : {"RRT", "KPIECE1", "PDST"})
+  for (const std::string name : {"KPIECE1", "PDST", "SST"})
     for (const bool knowledge : {true, false})
       for (const unsigned int seed : {1u, 4u})
       {

@@ -12,6 +12,10 @@ from ontological_planner.srv import Plan
 GOAL_X, CAR_HALF_LENGTH, GOAL_RADIUS = 1.2, 0.5, 0.35
 
 
+def robot_path_of(response):
+    return [(p.pose.position.x, p.pose.position.y) for p in response.robot_path.poses]
+
+
 class PlannerNode(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
@@ -58,8 +62,7 @@ class PlannerNode(unittest.TestCase):
         self.request("RRT", 6)
         b = self.request("RRT", 5)
         self.assertTrue(a.success and b.success)
-        self.assertEqual([(p.pose.position.x, p.pose.position.y) for p in a.robot_path.poses],
-                         [(p.pose.position.x, p.pose.position.y) for p in b.robot_path.poses])
+        self.assertEqual(robot_path_of(a), robot_path_of(b))
 
     def test_response_describes_the_start(self):
         response = self.request("KPIECE1", 1)
@@ -165,16 +168,25 @@ class PlannerNode(unittest.TestCase):
 
     def test_racing_instances_answer_with_the_winners_seed(self):
         for seed in (1, 2, 3):
-            response = self.request("RRT", seed, parameters=["threads=2"])
+            response = self.request("KPIECE1", seed, parameters=["threads=2"])
             self.assertTrue(response.success, response.message)
             self.check_solution(response)
             self.assertIn(response.seed, (seed, seed + 1))
             # the answer names its seed: one thread with that seed plans it again
-            alone = self.request("RRT", response.seed)
+            alone = self.request("KPIECE1", response.seed)
             self.assertEqual(alone.tree_states, response.tree_states)
-            self.assertEqual([(p.pose.position.x, p.pose.position.y) for p in alone.robot_path.poses],
-                             [(p.pose.position.x, p.pose.position.y) for p in response.robot_path.poses])
-        self.assertEqual(self.request("RRT", 5).seed, 5)
+            self.assertEqual(robot_path_of(alone), robot_path_of(response))
+        self.assertEqual(self.request("KPIECE1", 5).seed, 5)
+
+    def test_rrt_grows_one_tree_with_all_threads(self):
+        for seed in (1, 2):
+            response = self.request("RRT", seed, parameters=["threads=2"])
+            self.assertTrue(response.success, response.message)
+            self.check_solution(response)
+            self.assertEqual(response.seed, seed)
+            again = self.request("RRT", seed, parameters=["threads=2"])
+            self.assertEqual(again.tree_states, response.tree_states)
+            self.assertEqual(robot_path_of(again), robot_path_of(response))
         refused = self.request("RRT", 1, parameters=["threads=0"])
         self.assertFalse(refused.success)
         self.assertIn("threads must be between 1 and 64", refused.message)

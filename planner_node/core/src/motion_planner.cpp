@@ -1,6 +1,7 @@
 #include "ontological_planner/motion_planner.h"
 #include "ontological_planner/plan_explanation.h"
 
+#include "ontological_planner/batch_rrt.h"
 #include "ontological_planner/knowledge_control_sampler.h"
 
 #include <ompl/base/PlannerData.h>
@@ -9,7 +10,6 @@
 #include <ompl/control/planners/est/EST.h>
 #include <ompl/control/planners/kpiece/KPIECE1.h>
 #include <ompl/control/planners/pdst/PDST.h>
-#include <ompl/control/planners/rrt/RRT.h>
 #include <ompl/control/planners/sst/SST.h>
 #include <ompl/util/Console.h>
 
@@ -70,13 +70,19 @@ const std::vector<std::string>& plannerNames()
 }
 
 ompl::base::PlannerPtr createPlanner(const std::string& name, const ompl::control::SpaceInformationPtr& si,
-                                     const PlannerParameters& p)
+                                     const PlannerParameters& p,
+                                     const std::vector<ompl::control::SpaceInformationPtr>& propagators,
+                                     bool interchangeable_worlds)
 {
   ompl::base::PlannerPtr planner;
   if (name == "KPIECE1")
     planner = withGoalBias<ompl::control::KPIECE1>(si, p.goal_bias);
   else if (name == "RRT")
-    planner = withGoalBias<ompl::control::RRT>(si, p.goal_bias);
+  {
+    auto rrt = std::make_shared<BatchRRT>(si, propagators, interchangeable_worlds);
+    rrt->setGoalBias(p.goal_bias);
+    planner = rrt;
+  }
   else if (name == "PDST")
     planner = withGoalBias<ompl::control::PDST>(si, p.goal_bias);
   else if (name == "SST")
@@ -157,9 +163,20 @@ PlanResult MotionPlanner::plan(const PlanRequest& request)
     result.seed = request.seed;
     if (request.use_knowledge && provenInfeasible(result))  // the baseline plans on: it is the comparison
       return result;
-    // instance i plans with seed + i; its problem is set up before any instance starts, each after its seed
-    std::vector<PlanRequest> requests(threads, request);
-    for (unsigned int i = 0; i < threads; ++i)
+    // RRT grows one tree, propagating `threads` expansions at a time in as many worlds (BatchRRT); the others
+    // race `threads` instances: instance i plans with seed + i, each problem set up after its seed
+    const bool batched = request.planner == "RRT";
+    const unsigned int instances = batched ? 1 : threads;
+    std::vector<ompl::control::SpaceInformationPtr> propagators{setups.front()->spaceInformation()};
+    std::vector<std::unique_ptr<PlanningSetup>> workers;
+    for (unsigned int w = 1; batched && w < threads; ++w)
+    {
+      workers.push_back(std::make_unique<PlanningSetup>(scene_, reasoner_, options, knowledge));
+      setUpWorker(*workers.back(), request);
+      propagators.push_back(workers.back()->spaceInformation());
+    }
+    std::vector<PlanRequest> requests(instances, request);
+    for (unsigned int i = 0; i < instances; ++i)
     {
       requests[i].seed = request.seed + i;
       if (i > 0)
@@ -168,9 +185,9 @@ PlanResult MotionPlanner::plan(const PlanRequest& request)
         seedOmpl(requests[i].seed);
         setups.push_back(std::make_unique<PlanningSetup>(scene_, reasoner_, options, knowledge));
       }
-      setUpProblem(*setups[i], requests[i]);
+      setUpProblem(*setups[i], requests[i], propagators);
     }
-    std::vector<PlanResult> results(threads, result);
+    std::vector<PlanResult> results(instances, result);
     std::atomic<int> winner{-1};
     const auto decided = [&winner] { return winner.load() >= 0; };
     const auto race = [&](unsigned int i) {
@@ -181,7 +198,7 @@ PlanResult MotionPlanner::plan(const PlanRequest& request)
         winner.compare_exchange_strong(none, static_cast<int>(i));
     };
     std::vector<std::thread> others;
-    for (unsigned int i = 1; i < threads; ++i)
+    for (unsigned int i = 1; i < instances; ++i)
       others.emplace_back(race, i);
     race(0);
     for (auto& thread : others)
@@ -315,7 +332,18 @@ void MotionPlanner::describeStart(const PlanningSetup& setup, PlanResult& result
     result.start_place_regions = kappa->place_regions;
 }
 
-void MotionPlanner::setUpProblem(PlanningSetup& setup, const PlanRequest& request)
+void MotionPlanner::setUpWorker(PlanningSetup& setup, const PlanRequest& request)
+{
+  auto& ss = setup.simpleSetup();
+  ss.setStartState(setup.initialState());
+  const auto goal = std::make_shared<KnowledgeGoal>(setup.spaceInformation(), setup, request.seed);
+  ss.setGoal(goal);
+  if (setup.instantiator())
+    setup.followGuidance(goal.get());  // owned by the problem definition, which outlives the planner
+}
+
+void MotionPlanner::setUpProblem(PlanningSetup& setup, const PlanRequest& request,
+                                 const std::vector<ompl::control::SpaceInformationPtr>& propagators)
 {
   auto& ss = setup.simpleSetup();
   const auto& si = setup.spaceInformation();
@@ -333,7 +361,10 @@ void MotionPlanner::setUpProblem(PlanningSetup& setup, const PlanRequest& reques
                                                        p.heading_spread);
     });
   }
-  ss.setPlanner(createPlanner(request.planner, si, request.parameters));
+  // kappa's place regions are those of the first world of a situation (KnowledgeInstantiator): with knowledge and a
+  // gripper, what a world propagates may depend on what it propagated before
+  const bool interchangeable = !setup.instantiator() || !setup.knowledge().canPick();
+  ss.setPlanner(createPlanner(request.planner, si, request.parameters, propagators, interchangeable));
   // Algorithm 1 returns the first path to the goal: an infinite cost threshold stops SST there too
   auto objective = std::make_shared<ompl::base::PathLengthOptimizationObjective>(si);
   objective->setCostThreshold(ompl::base::Cost(std::numeric_limits<double>::infinity()));

@@ -115,10 +115,14 @@ const std::vector<std::string>& plannerNames();
 
 /**
  * \brief Creates a planner by name with its parameters (goal_bias, then ompl_parameters through its ParamSet).
+ * RRT is BatchRRT, propagating in each of propagators at once (none: in si's world alone), whose worlds are
+ * interchangeable when a propagation gives the same in each.
  * \throws std::invalid_argument for an unknown planner, an unknown OMPL parameter or a value it refuses.
  */
 ompl::base::PlannerPtr createPlanner(const std::string& name, const ompl::control::SpaceInformationPtr& si,
-                                     const PlannerParameters& parameters);
+                                     const PlannerParameters& parameters,
+                                     const std::vector<ompl::control::SpaceInformationPtr>& propagators = {},
+                                     bool interchangeable_worlds = false);
 
 /**
  * \brief The smart motion planner (Algorithm 1) for one scene: ReadTheWorld was loadScene, FormulateOntology
@@ -148,8 +152,12 @@ private:
   bool provenInfeasible(PlanResult& result);
   /** What the plan started from: the robot, the goal radius and the regions with their validity. */
   void describeStart(const PlanningSetup& setup, PlanResult& result);
-  /** The OMPL problem: start, goal region (KnowledgeGoal), guided controls with knowledge, planner, objective. */
-  static void setUpProblem(PlanningSetup& setup, const PlanRequest& request);
+  /** The OMPL problem: start, goal region (KnowledgeGoal), guided controls with knowledge, planner (RRT
+   *  propagating in propagators), objective. */
+  static void setUpProblem(PlanningSetup& setup, const PlanRequest& request,
+                           const std::vector<ompl::control::SpaceInformationPtr>& propagators);
+  /** A world RRT propagates in beside its own: start, and the goal its knowledge-following controls follow. */
+  static void setUpWorker(PlanningSetup& setup, const PlanRequest& request);
   /** Has the planner allocate its samplers now, while OMPL's seed sequence is this instance's alone. */
   static void allocateSamplers(ompl::control::SimpleSetup& ss);
   /** One planner instance's run on its own setup: grows the tree, and re-simulates and explains a solution;

@@ -30,10 +30,11 @@ struct PlannerParameters
   unsigned int min_control_steps{1};  ///< shortest control duration, in propagation steps
   unsigned int max_control_steps{20}; ///< longest control duration, in propagation steps
   double projection_cell{0.25};       ///< m, cell size of the projection (robot position, push displacement)
-  /// planner instances racing on a request (MotionPlanner), each with its own ODE world and seed (seed,
-  /// seed + 1, ...); the first exact, re-simulated solution wins. 1: the same seed gives the same tree; more:
-  /// the answer is the winner's (PlanResult::seed names it), which one wins depends on the scheduler, and a
-  /// run of 1 thread with the winner's seed gives the same answer
+  /// threads a request plans with, each with its own ODE world. 1: the same seed gives the same tree. RRT
+  /// grows one tree, propagating `threads` expansions at a time (BatchRRT): the same seed and number of threads
+  /// give the same tree. The other planners race `threads` instances with seeds seed, seed + 1, ...; the first
+  /// exact, re-simulated solution wins: the answer is the winner's (PlanResult::seed names it), which one wins
+  /// depends on the scheduler, and a run of 1 thread with the winner's seed gives the same answer
   unsigned int threads{1};
   /** OMPL parameters of the planner by name (its ParamSet, e.g. {"range", "0.5"}), set after the above. */
   std::vector<std::pair<std::string, std::string>> ompl_parameters;

@@ -1,0 +1,99 @@
+#ifndef ONTOLOGICAL_PLANNER_BATCH_RRT_H
+#define ONTOLOGICAL_PLANNER_BATCH_RRT_H
+
+#include <ompl/base/Planner.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/control/ControlSampler.h>
+#include <ompl/control/SpaceInformation.h>
+#include <ompl/datastructures/NearestNeighbors.h>
+
+#include <vector>
+
+namespace ontological_planner::core
+{
+/**
+ * \brief The planner behind "RRT": OMPL's control RRT whose expansions are propagated several at a time, spread
+ * over its propagators' physics worlds (one per thread of PlannerParameters::threads).
+ *
+ * With one propagator it draws and adds one expansion at a time as OMPL's RRT does, and grows the same tree. With
+ * n propagators each iteration draws a batch of kExpansionsPerWorker * n expansions from the tree as it stands
+ * (for each: a target, the nearest tree state, a control from that state and a duration, in that order from the
+ * planner's own samplers), propagates them at once, and adds the valid ones in the order drawn, stopping at the
+ * first that reaches the goal. The draws and their order do not depend on the threads' timing, nor does what a
+ * propagation gives: the same seed and number of propagators give the same tree.
+ *
+ * Who propagates which expansion: with interchangeable worlds (a propagation's result is the same in any of
+ * them), each worker takes the longest expansion not yet taken as it comes free; otherwise each worker gets a
+ * fixed share, the longest first to the least loaded, by the drawn durations.
+ *
+ * The propagators are the space informations of separate planning setups over the same scene and knowledge;
+ * the first is the planner's own. Propagation in the others must touch nothing the planner's thread uses.
+ */
+class BatchRRT : public ompl::base::Planner
+{
+public:
+  /** \brief propagators: the SpaceInformation of each world, propagators[0] == si (none: si alone). */
+  BatchRRT(const ompl::control::SpaceInformationPtr& si, std::vector<ompl::control::SpaceInformationPtr> propagators,
+           bool interchangeable_worlds);
+  ~BatchRRT() override;
+
+  ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
+  void clear() override;
+  void setup() override;
+  void getPlannerData(ompl::base::PlannerData& data) const override;
+
+  void setGoalBias(double goal_bias) { goal_bias_ = goal_bias; }
+  double getGoalBias() const { return goal_bias_; }
+  /** \brief Keep every propagation step's state in the tree (OMPL RRT's "intermediate_states"). */
+  void setIntermediateStates(bool keep) { intermediate_states_ = keep; }
+  bool getIntermediateStates() const { return intermediate_states_; }
+
+  static constexpr unsigned int kExpansionsPerWorker = 4;  ///< per batch, with more than one propagator
+
+private:
+  struct Motion
+  {
+    ompl::base::State* state{nullptr};
+    ompl::control::Control* control{nullptr};
+    unsigned int steps{0};
+    Motion* parent{nullptr};
+  };
+
+  /** One drawn expansion: from nearest with control for steps; what propagation made of it. */
+  struct Expansion
+  {
+    Motion* nearest{nullptr};
+    ompl::control::Control* control{nullptr};
+    unsigned int steps{0};
+    std::vector<ompl::base::State*> states;  ///< the propagated states (the last one only, unless intermediate)
+    unsigned int valid_steps{0};             ///< steps propagated before the first invalid state
+  };
+
+  /** The batch's indices, longest duration first (the earliest drawn first on a tie). */
+  static void longestFirst(const std::vector<Expansion>& batch, std::vector<size_t>& order);
+  /** Fixed shares of a batch in that order, each expansion to the worker with the fewest steps so far. */
+  static void share(const std::vector<Expansion>& batch, const std::vector<size_t>& order,
+                    std::vector<std::vector<size_t>>& shares);
+  /** Draws expansion e from the tree as it stands. */
+  void draw(Expansion& e, ompl::base::State* target, ompl::base::GoalSampleableRegion* goal);
+  /** Propagates e in the world of propagators_[worker] (any thread). */
+  void propagate(Expansion& e, unsigned int worker) const;
+  /** Adds e's valid states to the tree; the goal distance of the last; true when it satisfies the goal. */
+  bool add(Expansion& e, ompl::base::Goal& goal, Motion*& solution, Motion*& closest, double& closest_distance);
+  void freeMemory();
+
+  const ompl::control::SpaceInformation* siC_;
+  std::vector<ompl::control::SpaceInformationPtr> propagators_;
+  ompl::base::StateSamplerPtr sampler_;
+  ompl::control::ControlSamplerPtr control_sampler_;  ///< as OMPL's SimpleDirectedControlSampler uses it (one sample)
+  std::shared_ptr<ompl::NearestNeighbors<Motion*>> nn_;
+  ompl::RNG rng_;
+  double goal_bias_{0.05};
+  bool interchangeable_worlds_;
+  bool intermediate_states_{false};
+  Motion* last_goal_motion_{nullptr};
+};
+
+}  // namespace ontological_planner::core
+
+#endif

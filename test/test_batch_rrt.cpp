@@ -1,0 +1,147 @@
+// gtest (ROS-free): the planner behind "RRT" grows OMPL's RRT tree with one world, the same tree for a seed with
+// several, and MotionPlanner plans with it at every number of threads.
+#include "core_fixture.h"
+#include "ontological_planner/batch_rrt.h"
+#include "ontological_planner/knowledge_control_sampler.h"
+#include "ontological_planner/motion_planner.h"
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/control/PathControl.h>
+#include <ompl/control/planners/rrt/RRT.h>
+#include <ompl/util/Console.h>
+
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+using namespace test_support;
+
+namespace
+{
+/** What a tree grown from the scene's start came to: its size and its solution's states, flattened. */
+struct GrownTree
+{
+  bool exact{false};
+  unsigned int states{0};
+  std::vector<double> path;
+};
+
+using PlannerFactory = std::function<ompl::base::PlannerPtr(const ompl::control::SpaceInformationPtr&)>;
+
+/** Grows a tree over scene with the guided controls of MotionPlanner, from OMPL's seed sequence set to seed. */
+GrownTree grow(const Scene& scene, bool knowledge, unsigned int seed, const PlannerFactory& make)
+{
+  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+  ompl::RNG::setSeed(seed);
+  PlanningOptions options;
+  options.use_knowledge = knowledge;
+  PlanningSetup setup(scene, reasoner(), options);
+  auto& ss = setup.simpleSetup();
+  const auto& si = setup.spaceInformation();
+  ss.setStartState(setup.initialState());
+  const auto goal = std::make_shared<KnowledgeGoal>(si, setup, seed);
+  ss.setGoal(goal);
+  if (setup.instantiator())
+  {
+    const KnowledgeGoal* guidance = goal.get();
+    const double speed = setup.knowledge().task.max_speed;
+    const PlannerParameters p;
+    si->getControlSpace()->setControlSamplerAllocator([guidance, speed, p](const ompl::control::ControlSpace* cs) {
+      return std::make_shared<KnowledgeControlSampler>(cs, *guidance, speed, p.heading_bias, p.follow_bias,
+                                                       p.heading_spread);
+    });
+  }
+  ss.setPlanner(make(si));
+  ss.setup();
+  GrownTree tree;
+  tree.exact = ss.solve(10.0) == ompl::base::PlannerStatus::EXACT_SOLUTION;
+  ompl::base::PlannerData data(si);
+  ss.getPlannerData(data);
+  tree.states = data.numVertices();
+  if (ss.haveSolutionPath())
+    for (const auto* state : ss.getSolutionPath().getStates())
+      for (unsigned int i = 0; i < si->getStateDimension(); ++i)
+        tree.path.push_back(state->as<ompl::base::RealVectorStateSpace::StateType>()->values[i]);
+  return tree;
+}
+}  // namespace
+
+TEST(BatchRRT, WithOneWorldItGrowsTheTreeOfOmplsRRT)
+{
+  const Scene clutter = loadScene(kSource + "/scenes/clutter_8/scene.yaml");
+  for (const bool knowledge : {true, false})
+    for (const unsigned int seed : {1u, 2u, 5u})
+    {
+      const auto ompl_rrt = grow(clutter, knowledge, seed, [](const ompl::control::SpaceInformationPtr& si) {
+        return std::make_shared<ompl::control::RRT>(si);
+      });
+      const auto batch_rrt = grow(clutter, knowledge, seed, [](const ompl::control::SpaceInformationPtr& si) {
+        return std::make_shared<BatchRRT>(si, std::vector<ompl::control::SpaceInformationPtr>{}, true);
+      });
+      ASSERT_TRUE(ompl_rrt.exact) << (knowledge ? "knowledge" : "baseline") << " seed " << seed;
+      EXPECT_TRUE(batch_rrt.exact);
+      EXPECT_EQ(batch_rrt.states, ompl_rrt.states) << (knowledge ? "knowledge" : "baseline") << " seed " << seed;
+      EXPECT_EQ(batch_rrt.path, ompl_rrt.path) << (knowledge ? "knowledge" : "baseline") << " seed " << seed;
+    }
+}
+
+TEST(BatchRRT, TheFirstPropagatorMustBeThePlannersOwn)
+{
+  PlanningSetup one(paperRoom(), reasoner(), PlanningOptions()), other(paperRoom(), reasoner(), PlanningOptions());
+  EXPECT_THROW(BatchRRT(one.spaceInformation(), {other.spaceInformation(), one.spaceInformation()}, true),
+               std::invalid_argument);
+}
+
+namespace
+{
+/** Plans request twice; both must succeed with the same tree and robot path. */
+void expectSameAnswerTwice(MotionPlanner& planner, const PlanRequest& request, const std::string& what)
+{
+  const auto first = planner.plan(request);
+  const auto again = planner.plan(request);
+  ASSERT_TRUE(first.success) << what << ": " << first.message;
+  ASSERT_TRUE(again.success) << what << ": " << again.message;
+  EXPECT_EQ(first.seed, request.seed) << what;
+  EXPECT_EQ(first.tree_states, again.tree_states) << what;
+  ASSERT_EQ(first.trajectory.size(), again.trajectory.size()) << what;
+  for (size_t i = 0; i < first.trajectory.size(); ++i)
+    ASSERT_EQ(first.trajectory[i][first.robot].x, again.trajectory[i][first.robot].x) << what << " sample " << i;
+}
+}  // namespace
+
+TEST(BatchRRT, TwoThreadsGiveTheSameTreeForTheSameSeed)
+{
+  // interchangeable worlds (clutter_8: no gripper) and fixed shares (carry_to_target: knowledge with a gripper)
+  ASSERT_TRUE(odeRandomPerThread());
+  for (const std::string name : {"clutter_8", "carry_to_target"})
+  {
+    const Scene scene = loadScene(kSource + "/scenes/" + name + "/scene.yaml");
+    MotionPlanner planner(scene, reasoner());
+    for (const bool knowledge : {true, false})
+      for (const unsigned int seed : {1u, 2u})
+      {
+        PlanRequest request;
+        request.planner = "RRT";
+        request.use_knowledge = knowledge;
+        request.seed = seed;
+        request.parameters.threads = 2;
+        expectSameAnswerTwice(planner, request,
+                              name + (knowledge ? " knowledge" : " baseline") + " seed " + std::to_string(seed));
+      }
+  }
+}
+
+TEST(BatchRRT, MoreThreadsThanCoresStillPlanTheSameTree)
+{
+  ASSERT_TRUE(odeRandomPerThread());
+  const Scene chain = loadScene(kSource + "/scenes/chain_2/scene.yaml");
+  MotionPlanner planner(chain, reasoner());
+  PlanRequest request;
+  request.planner = "RRT";
+  request.use_knowledge = false;
+  request.seed = 3;
+  request.parameters.threads = 5;
+  expectSameAnswerTwice(planner, request, "chain_2 baseline, 5 threads");
+}
