@@ -71,6 +71,7 @@ add_library(op_core
   planner_node/core/src/world_state_space.cpp
   planner_node/core/src/knowledge_propagator.cpp
   planner_node/core/src/batch_rrt.cpp
+  planner_node/core/src/state_guided_sst.cpp
   planner_node/core/src/planning_setup.cpp
   planner_node/core/src/push_guidance.cpp
   planner_node/core/src/carry_guidance.cpp
@@ -152,6 +153,7 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_scene PRIVATE SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
   foreach(core_test test_physics test_knowledge_rules test_knowledge_instantiator test_motion_planner test_batch_rrt
+                    test_state_guided_sst
                     test_guidance test_carrying
                     test_push_guidance)
     catkin_add_gtest(${core_test} test/${core_test}.cpp)

@@ -1,10 +1,8 @@
 # Overrides of the planner node's parameters (launch/planner.launch loads this file). Empty: every default of
 # core::PlannerParameters (planning_setup.h, the one place of the defaults) holds. The keys:
 #   goal_bias          probability of expanding towards the goal (all five planners)
-#   heading_bias       with knowledge: probability that a control sampled from a state (KPIECE1, RRT, PDST, EST)
+#   heading_bias       with knowledge: probability that a control sampled from a state (all five planners)
 #                      heads as the guidance says (push region, push, grasp, place, goal)
-#   follow_bias        with knowledge: probability that a control sampled without a state (SST) follows the
-#                      guidance, resolved against each state it is propagated from
 #   heading_spread     rad, largest deviation of a guided control from the heading
 #   propagation_step   s per propagation step (a multiple of the scene's physics step)
 #   min_control_steps  shortest control duration, in propagation steps

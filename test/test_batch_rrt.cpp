@@ -49,8 +49,7 @@ GrownTree grow(const Scene& scene, bool knowledge, unsigned int seed, const Plan
     const double speed = setup.knowledge().task.max_speed;
     const PlannerParameters p;
     si->getControlSpace()->setControlSamplerAllocator([guidance, speed, p](const ompl::control::ControlSpace* cs) {
-      return std::make_shared<KnowledgeControlSampler>(cs, *guidance, speed, p.heading_bias, p.follow_bias,
-                                                       p.heading_spread);
+      return std::make_shared<KnowledgeControlSampler>(cs, *guidance, speed, p.heading_bias, p.heading_spread);
     });
   }
   ss.setPlanner(make(si));

@@ -129,7 +129,7 @@ TEST(KnowledgeControlSampler, FollowsTheHeadingAsOftenAsItsBiasSays)
   ompl::control::Control* control = space->allocControl();
   const double spread = PlannerParameters().heading_spread;
   const auto fraction_following = [&](double bias, bool with_state) {
-    KnowledgeControlSampler sampler(space.get(), g.goal, speed, bias, 0.0, spread);
+    KnowledgeControlSampler sampler(space.get(), g.goal, speed, bias, spread);
     int following = 0;
     for (int i = 0; i < 1000; ++i)
     {
@@ -151,49 +151,8 @@ TEST(KnowledgeControlSampler, FollowsTheHeadingAsOftenAsItsBiasSays)
   const double half = fraction_following(0.5, true);
   EXPECT_GT(half, 0.45);
   EXPECT_LT(half, 0.65);
-  // no state (SST): as often as follow_bias says (heading_bias is for controls from a state), a control that
-  // follows the guidance wherever it is propagated
-  int deferred = 0;
-  KnowledgeControlSampler stateless(space.get(), g.goal, speed, 1.0, 0.5, spread);
-  for (int i = 0; i < 1000; ++i)
-  {
-    stateless.sample(control);
-    const double* u = control->as<ompl::control::RealVectorControlSpace::ControlType>()->values;
-    if (std::isnan(u[0]))
-    {
-      ++deferred;
-      EXPECT_LE(std::abs(u[1]), spread);
-    }
-  }
-  EXPECT_GT(deferred, 450);
-  EXPECT_LT(deferred, 650);
+  // no state: uniform, whatever the bias
+  EXPECT_LT(fraction_following(1.0, false), 0.2);
   space->freeControl(control);
 }
 
-TEST(KnowledgePropagator, AControlThatFollowsTheGuidanceMovesAlongTheHeadingOfEachState)
-{
-  Guidance g(paperRoom());
-  const auto si = g.setup.spaceInformation();
-  ompl::control::Control* control = si->allocControl();
-  double* u = control->as<ompl::control::RealVectorControlSpace::ControlType>()->values;
-  u[0] = KnowledgePropagator::kFollowGuidance;
-  u[1] = 0.0;
-  const auto start = g.setup.initialState();
-  const auto heading = *g.goal.heading(start.get());
-  ompl::base::ScopedState<> next(si->getStateSpace());
-  const auto robot = static_cast<unsigned int>(g.setup.stateSpace().positionIndex(g.setup.knowledge().robot));
-  g.setup.propagator().propagate(start.get(), control, 0.05, next.get());
-  EXPECT_NEAR(next[robot] - start[robot], 0.0, 1e-12);  // nothing to follow yet: it stands still
-  g.setup.followGuidance(&g.goal);
-  g.setup.propagator().propagate(start.get(), control, 0.5, next.get());
-  const double dx = next[robot] - start[robot], dy = next[robot + 1] - start[robot + 1];
-  EXPECT_GT(std::hypot(dx, dy), 0.2);
-  EXPECT_NEAR(angleBetween(dx, dy, heading[0], heading[1]), 0.0, 0.05);
-  // the same control from another state follows that state's heading
-  const auto elsewhere = g.withRobotAt(2.5, -1.5, 1.2);
-  const auto there = *g.goal.heading(elsewhere.get());
-  g.setup.propagator().propagate(elsewhere.get(), control, 0.5, next.get());
-  EXPECT_NEAR(angleBetween(next[robot] - 2.5, next[robot + 1] + 1.5, there[0], there[1]), 0.0, 0.05);
-  EXPECT_GT(angleBetween(there[0], there[1], heading[0], heading[1]), 0.5);
-  si->freeControl(control);
-}

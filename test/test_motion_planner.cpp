@@ -186,7 +186,7 @@ TEST_P(PaperExperiment, SolvesNineOfTenSeedsWithKnowledge)
   EXPECT_GE(solved, 9);
 }
 
-INSTANTIATE_TEST_SUITE_P(Planners, PaperExperiment, ::testing::Values("KPIECE1", "RRT"));
+INSTANTIATE_TEST_SUITE_P(Planners, PaperExperiment, ::testing::Values("KPIECE1", "RRT", "SST"));
 
 TEST(MotionPlanner, BaselineRunsAndAsksNoReasoner)
 {
@@ -330,11 +330,6 @@ TEST(MotionPlanner, BadRequestsGetAMessage)
   EXPECT_FALSE(result.success);
   EXPECT_NE(result.message.find("heading_bias"), std::string::npos) << result.message;
   request.parameters.heading_bias = 0.6;
-  request.parameters.follow_bias = -0.1;
-  result = planner.plan(request);
-  EXPECT_FALSE(result.attempted);
-  EXPECT_NE(result.message.find("follow_bias must be a probability"), std::string::npos) << result.message;
-  request.parameters.follow_bias = 0.6;
   request.parameters.propagation_step = 0.015;
   result = planner.plan(request);
   EXPECT_FALSE(result.success);

@@ -154,12 +154,11 @@ class PlannerNode(unittest.TestCase):
         self.assertNotEqual(before.tree_edges, changed.tree_edges)
         self.assertEqual(changed.tree_edges, overridden.tree_edges)
         self.assertEqual(before.tree_edges, again.tree_edges)
-        # SST samples without a state: follow_bias, not heading_bias, sets how often it follows the guidance
+        # SST samples its controls from the state too: heading_bias guides it
         sst = self.request("SST", 4, return_tree=True)
-        self.assertEqual(sst.tree_edges, self.request("SST", 4, parameters=["heading_bias=0.1"], return_tree=True).tree_edges)
-        self.assertNotEqual(sst.tree_edges, self.request("SST", 4, parameters=["follow_bias=0.1"], return_tree=True).tree_edges)
+        self.assertNotEqual(sst.tree_edges, self.request("SST", 4, parameters=["heading_bias=0.1"], return_tree=True).tree_edges)
         for bad, expected in [("heading_bias", "not name=value"), ("speed=2", "unknown planner parameter 'speed'"),
-                              ("follow_bias=2", "follow_bias must be"),
+                              ("follow_bias=2", "unknown planner parameter 'follow_bias'"),
                               ("min_control_steps=-1", "not a non-negative integer"),
                               ("goal_bias=much", "not a number"), ("goal_bias=2", "goal_bias must be")]:
             response = self.request(parameters=[bad])

@@ -43,10 +43,10 @@ std::string stepsJson(const PlanResult& result)
 
 int main(int argc, char** argv)
 {
-  if (argc < 6 || argc > 9)
+  if (argc < 6 || argc > 8)
   {
     std::fprintf(stderr,
-                 "usage: plan_once SCENE_YAML PLANNER knowledge|baseline SEED TIME_LIMIT [HEADING_BIAS|- [THREADS [FOLLOW_BIAS]]]\n");
+                 "usage: plan_once SCENE_YAML PLANNER knowledge|baseline SEED TIME_LIMIT [HEADING_BIAS|- [THREADS]]\n");
     return 2;
   }
   const std::string mode = argv[3];
@@ -69,8 +69,6 @@ int main(int argc, char** argv)
       request.parameters.heading_bias = std::stod(argv[6]);
     if (argc >= 8)
       request.parameters.threads = static_cast<unsigned int>(std::stoul(argv[7]));
-    if (argc == 9)
-      request.parameters.follow_bias = std::stod(argv[8]);
     MotionPlanner planner(scene, reasoner);
     const PlanResult r = planner.plan(request);
     if (!r.attempted)

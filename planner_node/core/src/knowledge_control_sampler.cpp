@@ -7,14 +7,12 @@
 namespace ontological_planner::core
 {
 KnowledgeControlSampler::KnowledgeControlSampler(const ompl::control::ControlSpace* space, const KnowledgeGoal& goal,
-                                                 double max_speed, double heading_bias, double follow_bias,
-                                                 double heading_spread)
+                                                 double max_speed, double heading_bias, double heading_spread)
   : ompl::control::ControlSampler(space)
   , uniform_(space->allocDefaultControlSampler())
   , goal_(goal)
   , max_speed_(max_speed)
   , heading_bias_(heading_bias)
-  , follow_bias_(follow_bias)
   , heading_spread_(heading_spread)
   , gripper_(space->getDimension() > 2)
 {
@@ -27,20 +25,7 @@ void KnowledgeControlSampler::sampleVelocity(ompl::control::Control* control)
     control->as<ompl::control::RealVectorControlSpace::ControlType>()->values[2] = gripperValueOf(GripperCommand::Keep);
 }
 
-void KnowledgeControlSampler::sample(ompl::control::Control* control)
-{
-  if (!(rng_.uniform01() < follow_bias_))
-  {
-    sampleVelocity(control);
-    return;
-  }
-  // no state to guide from (SST): a control that follows the guidance from whichever state it is propagated
-  double* u = control->as<ompl::control::RealVectorControlSpace::ControlType>()->values;
-  u[0] = KnowledgePropagator::kFollowGuidance;
-  u[1] = rng_.uniformReal(-heading_spread_, heading_spread_);
-  if (gripper_)
-    u[2] = gripperValueOf(GripperCommand::Keep);
-}
+void KnowledgeControlSampler::sample(ompl::control::Control* control) { sampleVelocity(control); }
 
 void KnowledgeControlSampler::sample(ompl::control::Control* control, const ompl::base::State* state)
 {

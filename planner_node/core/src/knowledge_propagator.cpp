@@ -72,16 +72,8 @@ void KnowledgePropagator::propagate(const ompl::base::State* state, const ompl::
   const double* from = stateValues(state);
   const double* u = control->as<ompl::control::RealVectorControlSpace::ControlType>()->values;
   double* to = stateValues(result);
-  double vx = u[0], vy = u[1];
-  GripperCommand gripper = physics_.hasGripper() ? gripperCommandOf(u[2]) : GripperCommand::Keep;
-  if (std::isnan(u[0]))  // follows the guidance from this state
-  {
-    const auto heading = guidance_ ? guidance_->heading(state) : std::nullopt;
-    const double c = std::cos(u[1]), s = std::sin(u[1]), speed = kFollowSpeedFraction * knowledge_.task.max_speed;
-    vx = heading ? speed * (c * (*heading)[0] - s * (*heading)[1]) : 0.0;
-    vy = heading ? speed * (s * (*heading)[0] + c * (*heading)[1]) : 0.0;
-    gripper = guidance_ && physics_.hasGripper() ? guidance_->gripperCommand(state) : GripperCommand::Keep;
-  }
+  const double vx = u[0], vy = u[1];
+  const GripperCommand gripper = physics_.hasGripper() ? gripperCommandOf(u[2]) : GripperCommand::Keep;
   physics_.writeState(from);
   const auto steps = static_cast<int>(std::lround(duration / physics_.timeStep()));
   bool valid = true;

@@ -3,6 +3,7 @@
 
 #include "ontological_planner/batch_rrt.h"
 #include "ontological_planner/knowledge_control_sampler.h"
+#include "ontological_planner/state_guided_sst.h"
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
@@ -10,7 +11,6 @@
 #include <ompl/control/planners/est/EST.h>
 #include <ompl/control/planners/kpiece/KPIECE1.h>
 #include <ompl/control/planners/pdst/PDST.h>
-#include <ompl/control/planners/sst/SST.h>
 #include <ompl/util/Console.h>
 
 #include <chrono>
@@ -86,7 +86,7 @@ ompl::base::PlannerPtr createPlanner(const std::string& name, const ompl::contro
   else if (name == "PDST")
     planner = withGoalBias<ompl::control::PDST>(si, p.goal_bias);
   else if (name == "SST")
-    planner = withGoalBias<ompl::control::SST>(si, p.goal_bias);
+    planner = withGoalBias<StateGuidedSST>(si, p.goal_bias);
   else if (name == "EST")
     planner = withGoalBias<ompl::control::EST>(si, p.goal_bias);
   else
@@ -119,8 +119,6 @@ std::optional<std::string> requestProblem(const PlanRequest& request)
     return "time_limit must be a positive number of seconds, got " + std::to_string(request.time_limit);
   if (!(request.parameters.heading_bias >= 0.0 && request.parameters.heading_bias <= 1.0))
     return "heading_bias must be a probability in [0, 1], got " + std::to_string(request.parameters.heading_bias);
-  if (!(request.parameters.follow_bias >= 0.0 && request.parameters.follow_bias <= 1.0))
-    return "follow_bias must be a probability in [0, 1], got " + std::to_string(request.parameters.follow_bias);
   if (!(request.parameters.heading_spread >= 0.0 && request.parameters.heading_spread <= M_PI))
     return "heading_spread must be an angle in [0, pi] rad, got " + std::to_string(request.parameters.heading_spread);
   if (request.seed == 0)
@@ -172,7 +170,6 @@ PlanResult MotionPlanner::plan(const PlanRequest& request)
     for (unsigned int w = 1; batched && w < threads; ++w)
     {
       workers.push_back(std::make_unique<PlanningSetup>(scene_, reasoner_, options, knowledge));
-      setUpWorker(*workers.back(), request);
       propagators.push_back(workers.back()->spaceInformation());
     }
     std::vector<PlanRequest> requests(instances, request);
@@ -332,16 +329,6 @@ void MotionPlanner::describeStart(const PlanningSetup& setup, PlanResult& result
     result.start_place_regions = kappa->place_regions;
 }
 
-void MotionPlanner::setUpWorker(PlanningSetup& setup, const PlanRequest& request)
-{
-  auto& ss = setup.simpleSetup();
-  ss.setStartState(setup.initialState());
-  const auto goal = std::make_shared<KnowledgeGoal>(setup.spaceInformation(), setup, request.seed);
-  ss.setGoal(goal);
-  if (setup.instantiator())
-    setup.followGuidance(goal.get());  // owned by the problem definition, which outlives the planner
-}
-
 void MotionPlanner::setUpProblem(PlanningSetup& setup, const PlanRequest& request,
                                  const std::vector<ompl::control::SpaceInformationPtr>& propagators)
 {
@@ -353,12 +340,10 @@ void MotionPlanner::setUpProblem(PlanningSetup& setup, const PlanRequest& reques
   if (setup.instantiator())
   {
     const KnowledgeGoal* guidance = goal.get();  // owned by the problem definition, which outlives the planner
-    setup.followGuidance(guidance);
     const double speed = setup.knowledge().task.max_speed;
     const PlannerParameters& p = request.parameters;
     si->getControlSpace()->setControlSamplerAllocator([guidance, speed, p](const ompl::control::ControlSpace* cs) {
-      return std::make_shared<KnowledgeControlSampler>(cs, *guidance, speed, p.heading_bias, p.follow_bias,
-                                                       p.heading_spread);
+      return std::make_shared<KnowledgeControlSampler>(cs, *guidance, speed, p.heading_bias, p.heading_spread);
     });
   }
   // kappa's place regions are those of the first world of a situation (KnowledgeInstantiator): with knowledge and a
@@ -432,8 +417,6 @@ std::string MotionPlanner::resimulate(const PlanRequest& request, const Abstract
   PlanningSetup fresh(scene_, reasoner_, optionsOf(request), knowledge);
   const auto& si = fresh.spaceInformation();
   KnowledgeGoal goal(si, fresh, request.seed);
-  if (fresh.instantiator())
-    fresh.followGuidance(&goal);
   ompl::base::ScopedState<> state = fresh.initialState();
   ompl::base::ScopedState<> next(si->getStateSpace());
   const double step = si->getPropagationStepSize();

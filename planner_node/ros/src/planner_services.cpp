@@ -69,7 +69,6 @@ void visitParameters(core::PlannerParameters& p, Visit visit)
 {
   visit("goal_bias", p.goal_bias);
   visit("heading_bias", p.heading_bias);
-  visit("follow_bias", p.follow_bias);
   visit("heading_spread", p.heading_spread);
   visit("propagation_step", p.propagation_step);
   visit("min_control_steps", p.min_control_steps);

@@ -12,10 +12,8 @@ namespace ontological_planner::core
  * heading_bias the robot's planar velocity follows KnowledgeGoal::heading (to the push region of the
  * body occupying the goal, along the push, then to the goal), turned by up to heading_spread and at
  * kMinSpeedFraction to 1 of the robot's speed; otherwise, and whenever no state is given, it is drawn
- * uniformly from the control bounds as in the baseline. KPIECE1 draws from it directly; PDST, RRT and EST
- * through their directed control sampler, which passes the state; SST samples controls without a state: with
- * probability follow_bias it gets a control that follows the guidance (KnowledgePropagator::kFollowGuidance,
- * turned by up to heading_spread), which the propagator resolves against each state it propagates.
+ * uniformly from the control bounds as in the baseline. KPIECE1, RRT (BatchRRT) and SST (StateGuidedSST) draw
+ * from it with the state they start from; PDST and EST through their directed control sampler, which passes it.
  *
  * With a gripper, a guided control carries KnowledgeGoal::gripperCommand (grasp in the grasp region, release
  * in the place region); every other control keeps the gripper as it is: with knowledge no grasp or release is
@@ -25,7 +23,7 @@ class KnowledgeControlSampler : public ompl::control::ControlSampler
 {
 public:
   KnowledgeControlSampler(const ompl::control::ControlSpace* space, const KnowledgeGoal& goal, double max_speed,
-                          double heading_bias, double follow_bias, double heading_spread);
+                          double heading_bias, double heading_spread);
 
   void sample(ompl::control::Control* control) override;
   void sample(ompl::control::Control* control, const ompl::base::State* state) override;
@@ -43,7 +41,6 @@ private:
   const KnowledgeGoal& goal_;
   double max_speed_;
   double heading_bias_;    ///< from a state: probability of a control along the guidance's heading
-  double follow_bias_;     ///< without a state: probability of a control that follows the guidance
   double heading_spread_;  ///< rad, largest deviation from the heading
   bool gripper_;           ///< the control has a gripper command
 };

@@ -21,8 +21,7 @@ namespace ontological_planner::core
  *  - distanceGoal (KPIECE1, PDST, EST, SST): PushGuidance::goalDistance of the state's poses and kappa;
  *  - sampleGoal (RRT, and the goal bias of SST and EST): the best state tested so far (see isSatisfied) with
  *    the robot placed in its push region, or inside the goal circle once the goal is free;
- *  - heading (KnowledgeControlSampler, for KPIECE1, PDST, RRT and EST; for SST through the controls that follow
- *    the guidance, resolved by KnowledgePropagator): PushGuidance::heading.
+ *  - heading (KnowledgeControlSampler, for all five planners): PushGuidance::heading.
  *
  * With a gripper, CarryGuidance comes first in all three channels (and gives the gripper command); when
  * the goal asks for an object, the goal is that object resting (not held, at most kRestingSpeed) with its
@@ -31,7 +30,7 @@ namespace ontological_planner::core
  * Without knowledge (the baseline): distance of the robot (or the goal's object) to the goal and samples in
  * the goal circle with the bodies at their initial poses. Not thread-safe: one per planner, as OMPL uses it.
  */
-class KnowledgeGoal : public ompl::base::GoalSampleableRegion, public StateGuidance
+class KnowledgeGoal : public ompl::base::GoalSampleableRegion
 {
 public:
   /** progress, when given, learns of every state tested and of each better one (with its manipulation step). */
@@ -52,11 +51,11 @@ public:
   /** \brief The push region in this state (PushGuidance::choosePush); none in the baseline. */
   std::optional<size_t> pushRegion(const ompl::base::State* state) const;
   /** \brief The unit direction knowledge leads the robot in this state (PushGuidance::heading); none in the baseline. */
-  std::optional<std::array<double, 2>> heading(const ompl::base::State* state) const override;
+  std::optional<std::array<double, 2>> heading(const ompl::base::State* state) const;
   /** \brief In words, the manipulation step knowledge leads to in this state (CarryGuidance, else PushGuidance). */
   std::string manipulationStep(const ompl::base::State* state) const;
   /** \brief The gripper command knowledge gives in this state (Keep in the baseline and where no carry applies). */
-  GripperCommand gripperCommand(const ompl::base::State* state) const override;
+  GripperCommand gripperCommand(const ompl::base::State* state) const;
   /** \brief The guidance over poses and kappa that the OMPL channels above adapt. */
   const PushGuidance& guidance() const { return guidance_; }
   const CarryGuidance& carryGuidance() const { return carry_; }

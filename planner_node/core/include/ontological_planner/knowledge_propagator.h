@@ -43,20 +43,6 @@ private:
 };
 
 /**
- * \brief Where knowledge leads from a state (KnowledgeGoal): what a control that follows the guidance resolves
- * to when it is propagated.
- */
-class StateGuidance
-{
-public:
-  virtual ~StateGuidance() = default;
-  /** \brief The unit direction the robot is led in from state; none when knowledge gives none. */
-  virtual std::optional<std::array<double, 2>> heading(const ompl::base::State* state) const = 0;
-  /** \brief The gripper command knowledge gives in state. */
-  virtual GripperCommand gripperCommand(const ompl::base::State* state) const = 0;
-};
-
-/**
  * \brief Propagate(u, kappa): q_{t+1} = f(q_t, u_t, kappa_t), with kappa_t = xi(q_t) from the instantiator
  * (or none in the baseline). The result carries the forbidden-contact flag (rule 6) for the validity checker.
  *
@@ -64,11 +50,6 @@ public:
  * takes PhysicsWorld::graspableBody() (with knowledge only where graspAllowed, else the propagation is
  * invalid), release puts the held body down (with knowledge only where placeAllowed, else invalid). In the
  * baseline a grasp with nothing to grasp does nothing and release is allowed anywhere.
- *
- * A control whose first value is kFollowGuidance (NaN; KnowledgeControlSampler draws them for SST, whose
- * control sampling sees no state) follows the guidance: at every step its velocity is kFollowSpeedFraction of
- * the robot's speed along StateGuidance::heading of the state at hand, turned by its second value (rad), and
- * its gripper command the guidance's. Re-simulating it from the same states gives the same motion.
  */
 class KnowledgePropagator : public ompl::control::StatePropagator
 {
@@ -79,14 +60,6 @@ public:
 
   void propagate(const ompl::base::State* state, const ompl::control::Control* control, double duration,
                  ompl::base::State* result) const override;
-
-  /** \brief What controls that follow the guidance follow (none: they stand still). */
-  void setGuidance(const StateGuidance* guidance) { guidance_ = guidance; }
-
-  /** \brief The first value of a control that follows the guidance. */
-  static constexpr double kFollowGuidance = std::numeric_limits<double>::quiet_NaN();
-  /** \brief Its speed, as a fraction of the robot's (3/4 made SST slower to solve chain_2: 9 of 10 seeds). */
-  static constexpr double kFollowSpeedFraction = 1.0;
 
   /** \brief kappa of a state (nullptr in the baseline). */
   std::shared_ptr<const InstantiatedKnowledge> knowledgeOf(const ompl::base::State* state) const;
@@ -99,7 +72,6 @@ private:
   const Scene& scene_;
   const AbstractKnowledge& knowledge_;
   KnowledgeInstantiator* instantiator_;
-  const StateGuidance* guidance_{nullptr};
   unsigned int flag_;
   mutable std::vector<Pose2D> poses_;
 };

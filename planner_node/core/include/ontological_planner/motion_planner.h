@@ -156,8 +156,6 @@ private:
    *  propagating in propagators), objective. */
   static void setUpProblem(PlanningSetup& setup, const PlanRequest& request,
                            const std::vector<ompl::control::SpaceInformationPtr>& propagators);
-  /** A world RRT propagates in beside its own: start, and the goal its knowledge-following controls follow. */
-  static void setUpWorker(PlanningSetup& setup, const PlanRequest& request);
   /** Has the planner allocate its samplers now, while OMPL's seed sequence is this instance's alone. */
   static void allocateSamplers(ompl::control::SimpleSetup& ss);
   /** One planner instance's run on its own setup: grows the tree, and re-simulates and explains a solution;

@@ -19,12 +19,9 @@ namespace ontological_planner::core
 struct PlannerParameters
 {
   double goal_bias{0.05};             ///< probability of expanding towards the goal (all five planners)
-  /// with knowledge: probability that a control sampled from a state (KPIECE1, RRT, PDST, EST) heads as the
-  /// guidance says at that state
+  /// with knowledge: probability that a control sampled from a state (all five planners) heads as the guidance
+  /// says at that state
   double heading_bias{0.9};
-  /// with knowledge: probability that a control sampled without a state (SST) follows the guidance, resolved
-  /// at each state it is propagated from
-  double follow_bias{0.6};
   double heading_spread{0.35};        ///< rad, largest deviation of a guided control from the heading
   double propagation_step{0.05};      ///< s per propagation step (a multiple of the scene's physics step)
   unsigned int min_control_steps{1};  ///< shortest control duration, in propagation steps
@@ -73,8 +70,6 @@ public:
   /** \brief nullptr in the baseline. */
   KnowledgeInstantiator* instantiator() { return instantiator_.get(); }
   const KnowledgePropagator& propagator() const { return *propagator_; }
-  /** \brief What the propagator's controls that follow the guidance follow (KnowledgeGoal of this setup). */
-  void followGuidance(const StateGuidance* guidance) { propagator_->setGuidance(guidance); }
   /** \brief A state holding the scene's initial world. */
   ompl::base::ScopedState<> initialState() const;
 

@@ -29,7 +29,7 @@ namespace ontological_planner
  * ~reasoner_wait (20 s), ~reasoner_check_period (0.5 s), ~frame_id (map), ~frame_prefix (the node's namespace
  * and a slash, "" in the root namespace: robot1/map), ~replay (true), ~max_queued_goals (8), and one per field
  * of core::PlannerParameters, whose defaults hold when it is not set: ~goal_bias, ~heading_bias,
- * ~follow_bias, ~heading_spread, ~propagation_step, ~min_control_steps, ~max_control_steps, ~projection_cell,
+ * ~heading_spread, ~propagation_step, ~min_control_steps, ~max_control_steps, ~projection_cell,
  * ~threads, ~ompl_parameters (a dictionary of OMPL planner parameters by name). They are read at each request (so
  * `rosparam set` takes effect at the next plan), and a request's `parameters` override them.
  *

@@ -1,0 +1,89 @@
+#ifndef ONTOLOGICAL_PLANNER_STATE_GUIDED_SST_H
+#define ONTOLOGICAL_PLANNER_STATE_GUIDED_SST_H
+
+#include <ompl/base/OptimizationObjective.h>
+#include <ompl/base/Planner.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/control/ControlSampler.h>
+#include <ompl/control/SpaceInformation.h>
+#include <ompl/datastructures/NearestNeighbors.h>
+
+#include <memory>
+
+namespace ontological_planner::core
+{
+/**
+ * \brief The planner behind "SST": Stable Sparse RRT (Li, Littlefield, Bekris 2016) whose controls are sampled
+ * from the state they start from, so that knowledge guides it as it guides the other planners.
+ *
+ * Each iteration samples a target (the goal's sample with probability goal_bias), selects the cheapest active tree
+ * state within selection_radius of it (else the nearest active one), samples a control from that state and a
+ * duration, and propagates while valid; a motion of at least the shortest duration is kept up to its first
+ * invalid state (OMPL's SST drops a motion that turns invalid midway, and samples controls without the state).
+ * A kept motion enters the tree if no tree state lies within pruning_radius of its end (a new witness) or if it
+ * reaches the witness's ball more cheaply than the witness's representative, which then turns inactive; inactive
+ * leaves are removed. Costs are those of the problem's optimisation objective (path length unless set); the
+ * search ends when a solution's cost satisfies it.
+ */
+class StateGuidedSST : public ompl::base::Planner
+{
+public:
+  explicit StateGuidedSST(const ompl::control::SpaceInformationPtr& si);
+  ~StateGuidedSST() override;
+
+  ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
+  void clear() override;
+  void setup() override;
+  void getPlannerData(ompl::base::PlannerData& data) const override;
+
+  void setGoalBias(double goal_bias) { goal_bias_ = goal_bias; }
+  double getGoalBias() const { return goal_bias_; }
+  void setSelectionRadius(double radius) { selection_radius_ = radius; }
+  double getSelectionRadius() const { return selection_radius_; }
+  void setPruningRadius(double radius) { pruning_radius_ = radius; }
+  double getPruningRadius() const { return pruning_radius_; }
+
+private:
+  struct Motion
+  {
+    ompl::base::State* state{nullptr};
+    ompl::control::Control* control{nullptr};
+    unsigned int steps{0};
+    Motion* parent{nullptr};
+    ompl::base::Cost cost;
+    unsigned int children{0};
+    bool inactive{false};
+  };
+
+  /** A point of the sparse set and the tree state representing its ball (the cheapest that reached it). */
+  struct Witness
+  {
+    ompl::base::State* state{nullptr};
+    Motion* representative{nullptr};
+  };
+
+  Motion* selectNode(const ompl::base::State* target) const;
+  /** The witness whose ball holds state, or nullptr when none lies within pruning_radius. */
+  Witness* witnessOf(const ompl::base::State* state) const;
+  /** Makes motion the representative of witness (a new one at motion's state if witness is nullptr). */
+  void represent(Witness* witness, Motion* motion);
+  /** Turns motion inactive and removes it, and then its ancestors, while it is an inactive leaf. */
+  void retire(Motion* motion);
+  void freeMemory();
+
+  const ompl::control::SpaceInformation* siC_;
+  ompl::base::StateSamplerPtr sampler_;
+  ompl::control::ControlSamplerPtr control_sampler_;
+  std::shared_ptr<ompl::NearestNeighbors<Motion*>> nn_;         ///< the active and inactive tree states
+  std::shared_ptr<ompl::NearestNeighbors<Witness*>> witnesses_;
+  ompl::base::OptimizationObjectivePtr objective_;
+  ompl::RNG rng_;
+  double goal_bias_{0.05};
+  double selection_radius_{0.2};
+  double pruning_radius_{0.1};
+  Motion* last_goal_motion_{nullptr};
+};
+
+}  // namespace ontological_planner::core
+
+#endif

@@ -1,0 +1,149 @@
+// gtest (ROS-free): the planner behind "SST" samples its controls from the state, keeps the valid part of a
+// motion, and keeps its tree sparse with witnesses.
+#include "core_fixture.h"
+#include "ontological_planner/knowledge_control_sampler.h"
+#include "ontological_planner/motion_planner.h"
+#include "ontological_planner/state_guided_sst.h"
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/control/PathControl.h>
+#include <ompl/control/PlannerData.h>
+#include <ompl/util/Console.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <memory>
+
+using namespace test_support;
+
+namespace
+{
+/** An SST problem over scene as MotionPlanner sets it up (guided controls with knowledge). */
+struct SSTProblem
+{
+  SSTProblem(const Scene& scene, bool knowledge, unsigned int seed, double heading_bias = PlannerParameters().heading_bias)
+  {
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    ompl::RNG::setSeed(seed);
+    PlanningOptions options;
+    options.use_knowledge = knowledge;
+    setup = std::make_unique<PlanningSetup>(scene, reasoner(), options);
+    auto& ss = setup->simpleSetup();
+    const auto& si = setup->spaceInformation();
+    ss.setStartState(setup->initialState());
+    goal = std::make_shared<KnowledgeGoal>(si, *setup, seed);
+    ss.setGoal(goal);
+    if (knowledge)
+    {
+      const KnowledgeGoal* guidance = goal.get();
+      const double speed = setup->knowledge().task.max_speed;
+      si->getControlSpace()->setControlSamplerAllocator(
+          [guidance, speed, heading_bias](const ompl::control::ControlSpace* cs) {
+            return std::make_shared<KnowledgeControlSampler>(cs, *guidance, speed, heading_bias,
+                                                             PlannerParameters().heading_spread);
+          });
+    }
+    planner = std::make_shared<StateGuidedSST>(si);
+    ss.setPlanner(planner);
+    auto first_solution = std::make_shared<ompl::base::PathLengthOptimizationObjective>(si);  // as MotionPlanner
+    first_solution->setCostThreshold(ompl::base::Cost(std::numeric_limits<double>::infinity()));
+    ss.setOptimizationObjective(first_solution);
+    ss.setup();
+  }
+
+  unsigned int treeStates()
+  {
+    ompl::base::PlannerData data(setup->spaceInformation());
+    setup->simpleSetup().getPlannerData(data);
+    return data.numVertices();
+  }
+
+  std::unique_ptr<PlanningSetup> setup;
+  std::shared_ptr<KnowledgeGoal> goal;
+  std::shared_ptr<StateGuidedSST> planner;
+};
+}  // namespace
+
+TEST(StateGuidedSST, EveryEdgeIsItsControlPropagatedFromTheParentSomeUpToAnInvalidState)
+{
+  const Scene clutter = loadScene(kSource + "/scenes/clutter_8/scene.yaml");
+  for (const bool knowledge : {true, false})
+  {
+    SSTProblem problem(clutter, knowledge, 2);
+    ASSERT_EQ(problem.setup->simpleSetup().solve(10.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    const auto& si = problem.setup->spaceInformation();
+    ompl::control::PlannerData data(si);  // with the controls of the edges
+    problem.setup->simpleSetup().getPlannerData(data);
+    ASSERT_GT(data.numEdges(), 10u);
+    const size_t bytes = problem.setup->physics().stateDimension() * sizeof(double);
+    ompl::base::ScopedState<> end(si->getStateSpace());
+    unsigned int truncated = 0;
+    for (unsigned int v = 0; v < data.numVertices(); ++v)
+    {
+      std::vector<unsigned int> children;
+      data.getEdges(v, children);
+      for (const unsigned int w : children)
+      {
+        const auto& edge = static_cast<const ompl::control::PlannerDataEdgeControl&>(data.getEdge(v, w));
+        const auto steps = static_cast<unsigned int>(std::lround(edge.getDuration() / si->getPropagationStepSize()));
+        EXPECT_GE(steps, si->getMinControlDuration());
+        EXPECT_EQ(si->propagateWhileValid(data.getVertex(v).getState(), edge.getControl(), static_cast<int>(steps),
+                                          end.get()),
+                  steps);
+        EXPECT_TRUE(si->isValid(data.getVertex(w).getState()));
+        EXPECT_EQ(std::memcmp(stateValues(end.get()), stateValues(data.getVertex(w).getState()), bytes), 0);
+        // a motion kept up to its first invalid state: one step more would not have been valid
+        ompl::base::ScopedState<> further(si->getStateSpace());
+        truncated += si->propagateWhileValid(data.getVertex(v).getState(), edge.getControl(),
+                                             static_cast<int>(steps + 1), further.get()) == steps;
+      }
+    }
+    EXPECT_GT(truncated, 0u) << (knowledge ? "knowledge" : "baseline");
+  }
+}
+
+TEST(StateGuidedSST, WithKnowledgeItsControlsFollowTheHeadingBias)
+{
+  // the heading bias reaches SST: a different bias grows a different tree from the same seed
+  const auto states = [](double bias) {
+    SSTProblem problem(paperRoom(), true, 4, bias);
+    problem.setup->simpleSetup().solve(10.0);
+    return problem.treeStates();
+  };
+  EXPECT_EQ(states(0.9), states(0.9));
+  EXPECT_NE(states(0.9), states(0.1));
+}
+
+TEST(StateGuidedSST, AMotionIntoAWitnessBallMustBeCheaperThanItsRepresentative)
+{
+  // a pruning radius that holds the whole space: every motion ends in the start's ball, and none is cheaper
+  // than the start, so nothing joins the tree
+  SSTProblem problem(paperRoom(), false, 1);
+  problem.planner->setPruningRadius(1e9);
+  EXPECT_NE(problem.setup->simpleSetup().solve(0.3), ompl::base::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_EQ(problem.treeStates(), 1u);
+  // without pruning the same run grows a tree
+  SSTProblem unpruned(paperRoom(), false, 1);
+  unpruned.planner->setPruningRadius(0.0);
+  unpruned.setup->simpleSetup().solve(0.3);
+  EXPECT_GT(unpruned.treeStates(), 10u);
+}
+
+TEST(StateGuidedSST, ItsParametersAreSetByName)
+{
+  MotionPlanner planner(paperRoom(), reasoner());
+  PlanRequest request;
+  request.planner = "SST";
+  request.parameters.ompl_parameters = {{"selection_radius", "0.5"}, {"pruning_radius", "0.05"}};
+  const auto tuned = planner.plan(request);
+  EXPECT_TRUE(tuned.success) << tuned.message;
+  request.parameters.ompl_parameters = {{"range", "1"}};
+  const auto refused = planner.plan(request);
+  EXPECT_FALSE(refused.success);
+  EXPECT_NE(refused.message.find("SST refuses parameter 'range'"), std::string::npos) << refused.message;
+  EXPECT_NE(refused.message.find("pruning_radius"), std::string::npos) << refused.message;
+}
