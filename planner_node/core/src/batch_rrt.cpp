@@ -99,8 +99,9 @@ private:
 };
 }  // namespace
 
-void BatchRRT::longestFirst(const std::vector<Expansion>& batch, std::vector<size_t>& order)
+void BatchRRT::longestFirst(const std::vector<Expansion>& batch, size_t size, std::vector<size_t>& order)
 {
+  order.resize(size);
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return batch[a].steps > batch[b].steps; });
 }
@@ -267,12 +268,13 @@ ompl::base::PlannerStatus BatchRRT::solve(const ompl::base::PlannerTerminationCo
     control_sampler_ = siC_->allocControlSampler();
 
   const auto workers = static_cast<unsigned int>(propagators_.size());
-  const unsigned int batch_size = workers == 1 ? 1 : workers * kExpansionsPerWorker;
-  std::vector<Expansion> batch(batch_size);
+  const size_t largest = workers == 1 ? 1 : workers * kExpansionsPerWorker;
+  std::vector<Expansion> batch(largest);
+  size_t size = 1;  // of this iteration's batch
   for (auto& e : batch)
     e.control = siC_->allocControl();
   std::vector<std::vector<size_t>> shares(workers);
-  std::vector<size_t> order(batch_size);
+  std::vector<size_t> order;
   ompl::base::State* target = si_->allocState();
   Motion* solution = nullptr;
   Motion* closest = nullptr;
@@ -284,25 +286,27 @@ ompl::base::PlannerStatus BatchRRT::solve(const ompl::base::PlannerTerminationCo
       for (const size_t i : shares[w])
         propagate(batch[i], w);
     else
-      for (size_t i = next.fetch_add(1); i < batch.size(); i = next.fetch_add(1))
+      for (size_t i = next.fetch_add(1); i < order.size(); i = next.fetch_add(1))
         propagate(batch[order[i]], w);
   };
   while (!ptc && !solution)
   {
-    for (auto& e : batch)
-      draw(e, target, goal_s);
+    if (workers > 1)
+      size = std::clamp<size_t>(nn_->size() / kTreeStatesPerExpansion, workers, largest);
+    for (size_t i = 0; i < size; ++i)
+      draw(batch[i], target, goal_s);
     if (workers == 1)
       propagate(batch.front(), 0);
     else
     {
-      longestFirst(batch, order);
+      longestFirst(batch, size, order);
       if (!interchangeable_worlds_)
         share(batch, order, shares);
       next = 0;
       jobs.run(propagateShare);
     }
-    for (auto& e : batch)
-      if (!solution && add(e, *goal, solution, closest, closest_distance))
+    for (size_t i = 0; i < size; ++i)
+      if (add(batch[i], *goal, solution, closest, closest_distance))
         break;
     for (auto& e : batch)  // expansions after the solution
     {

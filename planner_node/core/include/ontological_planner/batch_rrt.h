@@ -16,11 +16,15 @@ namespace ontological_planner::core
  * over its propagators' physics worlds (one per thread of PlannerParameters::threads).
  *
  * With one propagator it draws and adds one expansion at a time as OMPL's RRT does, and grows the same tree. With
- * n propagators each iteration draws a batch of kExpansionsPerWorker * n expansions from the tree as it stands
- * (for each: a target, the nearest tree state, a control from that state and a duration, in that order from the
- * planner's own samplers), propagates them at once, and adds the valid ones in the order drawn, stopping at the
- * first that reaches the goal. The draws and their order do not depend on the threads' timing, nor does what a
- * propagation gives: the same seed and number of propagators give the same tree.
+ * n propagators each iteration draws a batch of expansions from the tree as it stands (for each: a target, the
+ * nearest tree state, a control from that state and a duration, in that order from the planner's own samplers),
+ * propagates them at once, and adds the valid ones in the order drawn, stopping at the first that reaches the
+ * goal. A batch holds one expansion per kTreeStatesPerExpansion tree states, at least n and at most
+ * kExpansionsPerWorker * n: the draws of a batch miss each other's results, which matters less the larger the
+ * tree (a tree that grows a path towards the goal, as knowledge leads it, is not slowed by 8 draws from one tree
+ * state), and more expansions per worker balance the workers better. The draws and their order do not depend
+ * on the threads' timing, nor does what a propagation gives: the same seed and number of propagators give the
+ * same tree.
  *
  * Who propagates which expansion: with interchangeable worlds (a propagation's result is the same in any of
  * them), each worker takes the longest expansion not yet taken as it comes free; otherwise each worker gets a
@@ -48,7 +52,8 @@ public:
   void setIntermediateStates(bool keep) { intermediate_states_ = keep; }
   bool getIntermediateStates() const { return intermediate_states_; }
 
-  static constexpr unsigned int kExpansionsPerWorker = 4;  ///< per batch, with more than one propagator
+  static constexpr unsigned int kExpansionsPerWorker = 4;     ///< at most, per batch
+  static constexpr unsigned int kTreeStatesPerExpansion = 32; ///< of a batch (chain_2/chain_3 runs: 32 beat 8 and 16)
 
 private:
   struct Motion
@@ -70,7 +75,7 @@ private:
   };
 
   /** The batch's indices, longest duration first (the earliest drawn first on a tie). */
-  static void longestFirst(const std::vector<Expansion>& batch, std::vector<size_t>& order);
+  static void longestFirst(const std::vector<Expansion>& batch, size_t size, std::vector<size_t>& order);
   /** Fixed shares of a batch in that order, each expansion to the worker with the fewest steps so far. */
   static void share(const std::vector<Expansion>& batch, const std::vector<size_t>& order,
                     std::vector<std::vector<size_t>>& shares);
