@@ -8,9 +8,10 @@
 #   min_control_steps  shortest control duration, in propagation steps
 #   max_control_steps  longest control duration, in propagation steps
 #   projection_cell    m, cell of the projection (robot position; with knowledge also the push) for KPIECE1, PDST, EST
-#   threads            planner instances racing on a request, seeds seed, seed + 1, ...: the first exact,
-#                      re-simulated solution wins and the response names its seed; 1 (the default) keeps the
-#                      same seed, same tree; with more, which instance wins depends on the scheduler, and
-#                      threads=1 with the seed of the response gives the same answer again
+#   threads            threads of a request, each with its own ODE world; 1 (the default): same seed, same
+#                      tree. RRT grows one tree with all of them (expansions propagated at once): same seed and
+#                      threads, same tree. The others race instances with seeds seed, seed + 1, ...: the first
+#                      exact, re-simulated solution wins and the response names its seed (threads=1 with that
+#                      seed gives the same answer again)
 #   ompl_parameters    OMPL parameters of the planner by name, e.g. {range: "0.5"} (a request may add more)
 {}
