@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -143,4 +144,70 @@ TEST(BatchRRT, MoreThreadsThanCoresStillPlanTheSameTree)
   request.seed = 3;
   request.parameters.threads = 5;
   expectSameAnswerTwice(planner, request, "chain_2 baseline, 5 threads");
+}
+
+namespace
+{
+/** The test reasoner, until its world has been updated `limit` times: then every update fails. */
+class ReasonerThatFails : public Reasoner
+{
+public:
+  explicit ReasonerThatFails(Reasoner& inner) : inner_(inner) {}
+  void failAfter(unsigned int updates) { limit_ = updates; }
+  unsigned int updates() const { return updates_; }
+
+  void loadScene(const std::string& owl_file) override { inner_.loadScene(owl_file); }
+  void updateWorld(const WorldFacts& world) override
+  {
+    if (++updates_ > limit_)
+      throw ReasonerError("the reasoner is gone (test)");
+    inner_.updateWorld(world);
+  }
+  std::vector<ObjectClass> objectClassification() override { return inner_.objectClassification(); }
+  std::vector<ObjectAction> actionTypes() override { return inner_.actionTypes(); }
+  std::vector<ManipulationRegion> manipulationRegions() override { return inner_.manipulationRegions(); }
+  std::vector<ManipulationRegion> graspRegions() override { return inner_.graspRegions(); }
+  std::vector<PlaceRegion> placeRegionsOf(const std::string& object) override
+  {
+    return inner_.placeRegionsOf(object);
+  }
+  std::vector<std::string> goalOccupants() override { return inner_.goalOccupants(); }
+  std::vector<RegionValidity> validRegions() override { return inner_.validRegions(); }
+  std::vector<RegionValidity> validRegionsOf(const std::string& object) override
+  {
+    return inner_.validRegionsOf(object);
+  }
+  TaskKnowledge taskKnowledge() override { return inner_.taskKnowledge(); }
+  std::vector<EffectiveClass> effectiveClassOf(const std::string& object) override
+  {
+    return inner_.effectiveClassOf(object);
+  }
+  std::vector<GoalInfeasibility> goalInfeasibility() override { return inner_.goalInfeasibility(); }
+  std::vector<ClearingStep> clearingPlan() override { return inner_.clearingPlan(); }
+
+private:
+  Reasoner& inner_;
+  unsigned int limit_{std::numeric_limits<unsigned int>::max()};
+  unsigned int updates_{0};
+};
+}  // namespace
+
+TEST(BatchRRT, AReasonerThatFailsWhileTwoThreadsPlanEndsThePlanWithItsError)
+{
+  ASSERT_TRUE(odeRandomPerThread());
+  const Scene chain = loadScene(kSource + "/scenes/chain_2/scene.yaml");  // a tree of many situations
+  ReasonerThatFails failing(reasoner());
+  MotionPlanner planner(chain, failing);
+  PlanRequest request;
+  request.planner = "RRT";
+  request.seed = 2;
+  request.parameters.threads = 2;
+  ASSERT_TRUE(planner.plan(request).success);
+  const unsigned int whole_plan = failing.updates();
+  ASSERT_GT(whole_plan, 8u) << "the plan asked the reasoner too seldom for this test";
+  // the same plan again, with the reasoner failing halfway (the threads propagating ask it, and so do the draws)
+  failing.failAfter(whole_plan + whole_plan / 2);
+  const auto failed = planner.plan(request);
+  EXPECT_FALSE(failed.success);
+  EXPECT_NE(failed.message.find("the reasoner is gone (test)"), std::string::npos) << failed.message;
 }
