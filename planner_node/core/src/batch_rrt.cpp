@@ -22,9 +22,9 @@ namespace
 {
 /**
  * Runs job(0) .. job(n - 1) at once: job 0 on the calling thread, job w on worker thread w. The workers live as
- * long as the object and spin between batches (a batch takes a fraction of a millisecond, about what waking a
- * sleeping thread costs); they yield when no batch comes. The first exception a job throws is thrown again by
- * run().
+ * long as the object and spin between batches with the CPU's pause (a batch takes a fraction of a millisecond,
+ * about what waking a sleeping thread costs, and a yield is a system call); they yield when no batch comes for a
+ * few milliseconds. The first exception a job throws is thrown again by run().
  */
 class ParallelJobs
 {
@@ -51,13 +51,29 @@ public:
     pending_.store(static_cast<unsigned int>(threads_.size()));
     batch_.fetch_add(1);
     guarded(job, 0);
-    while (pending_.load() != 0)
-      std::this_thread::yield();
+    for (unsigned int spins = 0; pending_.load() != 0;)
+      pause(spins);
     if (failure_)
       std::rethrow_exception(std::exchange(failure_, nullptr));
   }
 
 private:
+  /** A wait of a spin loop: the CPU's pause while a batch is likely to come soon, then the scheduler's yield. */
+  static void pause(unsigned int& spins)
+  {
+    static_cast<void>(spins);  // counted where the CPU has a pause
+#if defined(__x86_64__) || defined(__i386__)
+    if (++spins < kSpinsBeforeYield)
+    {
+      __builtin_ia32_pause();
+      return;
+    }
+#endif
+    std::this_thread::yield();
+  }
+
+  static constexpr unsigned int kSpinsBeforeYield = 1U << 16;  ///< a few milliseconds of pauses
+
   void serve(unsigned int w)
   {
     unsigned long seen = 0;
@@ -65,8 +81,7 @@ private:
     {
       unsigned long batch = batch_.load();
       for (unsigned int spins = 0; batch == seen && !stopping_; batch = batch_.load())
-        if (++spins > 4096)
-          std::this_thread::yield();
+        pause(spins);
       if (stopping_)
         return;
       seen = batch;
