@@ -1,8 +1,7 @@
 #include "ontological_planner/batch_rrt.h"
 
-#include <ompl/base/PlannerData.h>
-#include <ompl/control/PathControl.h>
-#include <ompl/control/PlannerData.h>
+#include "ontological_planner/control_tree.h"
+
 #include <ompl/tools/config/SelfConfig.h>
 
 #include <algorithm>
@@ -339,15 +338,7 @@ ompl::base::PlannerStatus BatchRRT::solve(const ompl::base::PlannerTerminationCo
   if (end == nullptr)
     return ompl::base::PlannerStatus::TIMEOUT;
   last_goal_motion_ = end;
-  std::vector<Motion*> chain;
-  for (Motion* m = end; m != nullptr; m = m->parent)
-    chain.push_back(m);
-  auto path = std::make_shared<ompl::control::PathControl>(si_);
-  for (auto m = chain.rbegin(); m != chain.rend(); ++m)
-    if ((*m)->parent)
-      path->append((*m)->state, (*m)->control, (*m)->steps * siC_->getPropagationStepSize());
-    else
-      path->append((*m)->state);
+  const auto path = control_tree::pathTo(std::static_pointer_cast<ompl::control::SpaceInformation>(si_), end);
   pdef_->addSolutionPath(path, approximate, closest_distance, getName());
   OMPL_INFORM("%s: Created %u states", getName().c_str(), nn_->size());
   return {true, approximate};
@@ -359,19 +350,9 @@ void BatchRRT::getPlannerData(ompl::base::PlannerData& data) const
   std::vector<Motion*> motions;
   if (nn_)
     nn_->list(motions);
-  const double delta = siC_->getPropagationStepSize();
   if (last_goal_motion_)
     data.addGoalVertex(ompl::base::PlannerDataVertex(last_goal_motion_->state));
-  for (const Motion* m : motions)
-  {
-    if (!m->parent)
-      data.addStartVertex(ompl::base::PlannerDataVertex(m->state));
-    else if (data.hasControls())
-      data.addEdge(ompl::base::PlannerDataVertex(m->parent->state), ompl::base::PlannerDataVertex(m->state),
-                   ompl::control::PlannerDataEdgeControl(m->control, m->steps * delta));
-    else
-      data.addEdge(ompl::base::PlannerDataVertex(m->parent->state), ompl::base::PlannerDataVertex(m->state));
-  }
+  control_tree::addMotions(motions, siC_->getPropagationStepSize(), data);
 }
 
 }  // namespace ontological_planner::core

@@ -1,9 +1,8 @@
 #include "ontological_planner/state_guided_sst.h"
 
-#include <ompl/base/PlannerData.h>
+#include "ontological_planner/control_tree.h"
+
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
-#include <ompl/control/PathControl.h>
-#include <ompl/control/PlannerData.h>
 #include <ompl/tools/config/SelfConfig.h>
 
 #include <limits>
@@ -142,25 +141,6 @@ void StateGuidedSST::retire(Motion* motion)
   }
 }
 
-namespace
-{
-/** The path from the tree's root to end (the states copied: SST may remove them later). */
-template <typename Motion>
-std::shared_ptr<ompl::control::PathControl> pathTo(const ompl::control::SpaceInformationPtr& si, const Motion* end)
-{
-  std::vector<const Motion*> chain;
-  for (const Motion* m = end; m; m = m->parent)
-    chain.push_back(m);
-  auto path = std::make_shared<ompl::control::PathControl>(si);
-  for (auto m = chain.rbegin(); m != chain.rend(); ++m)
-    if ((*m)->parent)
-      path->append((*m)->state, (*m)->control, (*m)->steps * si->getPropagationStepSize());
-    else
-      path->append((*m)->state);
-  return path;
-}
-}  // namespace
-
 ompl::base::PlannerStatus StateGuidedSST::solve(const ompl::base::PlannerTerminationCondition& ptc)
 {
   checkValidity();
@@ -224,7 +204,7 @@ ompl::base::PlannerStatus StateGuidedSST::solve(const ompl::base::PlannerTermina
     {
       if (objective_->isCostBetterThan(cost, solution_cost))
       {
-        solution = pathTo(si, motion);
+        solution = control_tree::pathTo(si, motion);
         solution_cost = cost;
         if (objective_->isSatisfied(cost))
           break;
@@ -232,7 +212,7 @@ ompl::base::PlannerStatus StateGuidedSST::solve(const ompl::base::PlannerTermina
     }
     else if (!solution && distance < approximation_distance)
     {
-      approximation = pathTo(si, motion);
+      approximation = control_tree::pathTo(si, motion);
       approximation_distance = distance;
     }
   }
@@ -259,17 +239,7 @@ void StateGuidedSST::getPlannerData(ompl::base::PlannerData& data) const
   std::vector<Motion*> motions;
   if (nn_)
     nn_->list(motions);
-  const double delta = siC_->getPropagationStepSize();
-  for (const Motion* m : motions)
-  {
-    if (!m->parent)
-      data.addStartVertex(ompl::base::PlannerDataVertex(m->state));
-    else if (data.hasControls())
-      data.addEdge(ompl::base::PlannerDataVertex(m->parent->state), ompl::base::PlannerDataVertex(m->state),
-                   ompl::control::PlannerDataEdgeControl(m->control, m->steps * delta));
-    else
-      data.addEdge(ompl::base::PlannerDataVertex(m->parent->state), ompl::base::PlannerDataVertex(m->state));
-  }
+  control_tree::addMotions(motions, siC_->getPropagationStepSize(), data);
 }
 
 }  // namespace ontological_planner::core
