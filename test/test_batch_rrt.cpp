@@ -2,7 +2,6 @@
 // several, and MotionPlanner plans with it at every number of threads.
 #include "core_fixture.h"
 #include "ontological_planner/batch_rrt.h"
-#include "ontological_planner/knowledge_control_sampler.h"
 #include "ontological_planner/motion_planner.h"
 
 #include <ompl/base/PlannerData.h>
@@ -29,9 +28,7 @@ struct GrownTree
   std::vector<double> path;
 };
 
-using PlannerFactory = std::function<ompl::base::PlannerPtr(const ompl::control::SpaceInformationPtr&)>;
-
-/** Grows a tree over scene with the guided controls of MotionPlanner, from OMPL's seed sequence set to seed. */
+/** Grows a tree over scene as MotionPlanner poses the problem, from OMPL's seed sequence set to seed. */
 GrownTree grow(const Scene& scene, bool knowledge, unsigned int seed, const PlannerFactory& make)
 {
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
@@ -39,22 +36,11 @@ GrownTree grow(const Scene& scene, bool knowledge, unsigned int seed, const Plan
   PlanningOptions options;
   options.use_knowledge = knowledge;
   PlanningSetup setup(scene, reasoner(), options);
+  PlanRequest request;
+  request.seed = seed;
+  setUpPlanningProblem(setup, request, make);
   auto& ss = setup.simpleSetup();
   const auto& si = setup.spaceInformation();
-  ss.setStartState(setup.initialState());
-  const auto goal = std::make_shared<KnowledgeGoal>(si, setup, seed);
-  ss.setGoal(goal);
-  if (setup.instantiator())
-  {
-    const KnowledgeGoal* guidance = goal.get();
-    const double speed = setup.knowledge().task.max_speed;
-    const PlannerParameters p;
-    si->getControlSpace()->setControlSamplerAllocator([guidance, speed, p](const ompl::control::ControlSpace* cs) {
-      return std::make_shared<KnowledgeControlSampler>(cs, *guidance, speed, p.heading_bias, p.heading_spread);
-    });
-  }
-  ss.setPlanner(make(si));
-  ss.setup();
   GrownTree tree;
   tree.exact = ss.solve(10.0) == ompl::base::PlannerStatus::EXACT_SOLUTION;
   ompl::base::PlannerData data(si);

@@ -1,12 +1,10 @@
 // gtest (ROS-free): the planner behind "SST" samples its controls from the state, keeps the valid part of a
 // motion, and keeps its tree sparse with witnesses.
 #include "core_fixture.h"
-#include "ontological_planner/knowledge_control_sampler.h"
 #include "ontological_planner/motion_planner.h"
 #include "ontological_planner/state_guided_sst.h"
 
 #include <ompl/base/PlannerData.h>
-#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/control/PathControl.h>
 #include <ompl/control/PlannerData.h>
 #include <ompl/util/Console.h>
@@ -15,14 +13,13 @@
 
 #include <cmath>
 #include <cstring>
-#include <limits>
 #include <memory>
 
 using namespace test_support;
 
 namespace
 {
-/** An SST problem over scene as MotionPlanner sets it up (guided controls with knowledge). */
+/** An SST problem over scene as MotionPlanner poses it (guided controls with knowledge). */
 struct SSTProblem
 {
   SSTProblem(const Scene& scene, bool knowledge, unsigned int seed, double heading_bias = PlannerParameters().heading_bias)
@@ -32,27 +29,13 @@ struct SSTProblem
     PlanningOptions options;
     options.use_knowledge = knowledge;
     setup = std::make_unique<PlanningSetup>(scene, reasoner(), options);
-    auto& ss = setup->simpleSetup();
-    const auto& si = setup->spaceInformation();
-    ss.setStartState(setup->initialState());
-    goal = std::make_shared<KnowledgeGoal>(si, *setup, seed);
-    ss.setGoal(goal);
-    if (knowledge)
-    {
-      const KnowledgeGoal* guidance = goal.get();
-      const double speed = setup->knowledge().task.max_speed;
-      si->getControlSpace()->setControlSamplerAllocator(
-          [guidance, speed, heading_bias](const ompl::control::ControlSpace* cs) {
-            return std::make_shared<KnowledgeControlSampler>(cs, *guidance, speed, heading_bias,
-                                                             PlannerParameters().heading_spread);
-          });
-    }
-    planner = std::make_shared<StateGuidedSST>(si);
-    ss.setPlanner(planner);
-    auto first_solution = std::make_shared<ompl::base::PathLengthOptimizationObjective>(si);  // as MotionPlanner
-    first_solution->setCostThreshold(ompl::base::Cost(std::numeric_limits<double>::infinity()));
-    ss.setOptimizationObjective(first_solution);
-    ss.setup();
+    PlanRequest request;
+    request.seed = seed;
+    request.parameters.heading_bias = heading_bias;
+    setUpPlanningProblem(*setup, request, [this](const ompl::control::SpaceInformationPtr& si) {
+      planner = std::make_shared<StateGuidedSST>(si);
+      return planner;
+    });
   }
 
   unsigned int treeStates()
@@ -63,7 +46,6 @@ struct SSTProblem
   }
 
   std::unique_ptr<PlanningSetup> setup;
-  std::shared_ptr<KnowledgeGoal> goal;
   std::shared_ptr<StateGuidedSST> planner;
 };
 }  // namespace

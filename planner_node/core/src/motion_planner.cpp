@@ -182,7 +182,7 @@ PlanResult MotionPlanner::plan(const PlanRequest& request)
         seedOmpl(requests[i].seed);
         setups.push_back(std::make_unique<PlanningSetup>(scene_, reasoner_, options, knowledge));
       }
-      setUpProblem(*setups[i], requests[i], propagators);
+      setUpInstance(*setups[i], requests[i], propagators);
     }
     std::vector<PlanResult> results(instances, result);
     std::atomic<int> winner{-1};
@@ -329,8 +329,7 @@ void MotionPlanner::describeStart(const PlanningSetup& setup, PlanResult& result
     result.start_place_regions = kappa->place_regions;
 }
 
-void MotionPlanner::setUpProblem(PlanningSetup& setup, const PlanRequest& request,
-                                 const std::vector<ompl::control::SpaceInformationPtr>& propagators)
+void setUpPlanningProblem(PlanningSetup& setup, const PlanRequest& request, const PlannerFactory& make_planner)
 {
   auto& ss = setup.simpleSetup();
   const auto& si = setup.spaceInformation();
@@ -346,16 +345,24 @@ void MotionPlanner::setUpProblem(PlanningSetup& setup, const PlanRequest& reques
       return std::make_shared<KnowledgeControlSampler>(cs, *guidance, speed, p.heading_bias, p.heading_spread);
     });
   }
-  // kappa's place regions are those of the first world of a situation (KnowledgeInstantiator): with knowledge and a
-  // gripper, what a world propagates may depend on what it propagated before
-  const bool interchangeable = !setup.instantiator() || !setup.knowledge().canPick();
-  ss.setPlanner(createPlanner(request.planner, si, request.parameters, propagators, interchangeable));
+  ss.setPlanner(make_planner(si));
   // Algorithm 1 returns the first path to the goal: an infinite cost threshold stops SST there too
   auto objective = std::make_shared<ompl::base::PathLengthOptimizationObjective>(si);
   objective->setCostThreshold(ompl::base::Cost(std::numeric_limits<double>::infinity()));
   ss.setOptimizationObjective(objective);
   ss.setup();
-  allocateSamplers(ss);
+}
+
+void MotionPlanner::setUpInstance(PlanningSetup& setup, const PlanRequest& request,
+                                  const std::vector<ompl::control::SpaceInformationPtr>& propagators)
+{
+  // kappa's place regions are those of the first world of a situation (KnowledgeInstantiator): with knowledge and a
+  // gripper, what a world propagates may depend on what it propagated before
+  const bool interchangeable = !setup.instantiator() || !setup.knowledge().canPick();
+  setUpPlanningProblem(setup, request, [&](const ompl::control::SpaceInformationPtr& si) {
+    return createPlanner(request.planner, si, request.parameters, propagators, interchangeable);
+  });
+  allocateSamplers(setup.simpleSetup());
 }
 
 void MotionPlanner::allocateSamplers(ompl::control::SimpleSetup& ss)

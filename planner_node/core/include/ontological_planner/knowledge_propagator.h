@@ -7,9 +7,6 @@
 #include <ompl/control/SpaceInformation.h>
 #include <ompl/control/StatePropagator.h>
 
-#include <array>
-#include <limits>
-#include <optional>
 
 namespace ontological_planner::core
 {

@@ -124,6 +124,17 @@ ompl::base::PlannerPtr createPlanner(const std::string& name, const ompl::contro
                                      const std::vector<ompl::control::SpaceInformationPtr>& propagators = {},
                                      bool interchangeable_worlds = false);
 
+/** \brief Makes the planner of a problem, once its goal and controls are set. */
+using PlannerFactory = std::function<ompl::base::PlannerPtr(const ompl::control::SpaceInformationPtr&)>;
+
+/**
+ * \brief The OMPL problem of a request on setup, as Algorithm 1 poses it: the start, the goal region
+ * (KnowledgeGoal with the request's seed and progress), with knowledge the guided control sampler
+ * (KnowledgeControlSampler with the request's heading_bias and heading_spread), the planner make_planner gives,
+ * and the path-length objective that stops at the first solution; set up.
+ */
+void setUpPlanningProblem(PlanningSetup& setup, const PlanRequest& request, const PlannerFactory& make_planner);
+
 /**
  * \brief The smart motion planner (Algorithm 1) for one scene: ReadTheWorld was loadScene, FormulateOntology
  * happens per request; OMPL grows the tree through KnowledgePropagator and KnowledgeGoal; the solution is
@@ -152,10 +163,9 @@ private:
   bool provenInfeasible(PlanResult& result);
   /** What the plan started from: the robot, the goal radius and the regions with their validity. */
   void describeStart(const PlanningSetup& setup, PlanResult& result);
-  /** The OMPL problem: start, goal region (KnowledgeGoal), guided controls with knowledge, planner (RRT
-   *  propagating in propagators), objective. */
-  static void setUpProblem(PlanningSetup& setup, const PlanRequest& request,
-                           const std::vector<ompl::control::SpaceInformationPtr>& propagators);
+  /** setUpPlanningProblem with the request's planner (RRT propagating in propagators), its samplers allocated. */
+  static void setUpInstance(PlanningSetup& setup, const PlanRequest& request,
+                            const std::vector<ompl::control::SpaceInformationPtr>& propagators);
   /** Has the planner allocate its samplers now, while OMPL's seed sequence is this instance's alone. */
   static void allocateSamplers(ompl::control::SimpleSetup& ss);
   /** One planner instance's run on its own setup: grows the tree, and re-simulates and explains a solution;
