@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -56,21 +57,29 @@ GrownTree grow(const Scene& scene, bool knowledge, unsigned int seed, const Plan
 
 TEST(BatchRRT, WithOneWorldItGrowsTheTreeOfOmplsRRT)
 {
+  // also with OMPL RRT's "intermediate_states": every propagation step a tree state
   const Scene clutter = loadScene(kSource + "/scenes/clutter_8/scene.yaml");
-  for (const bool knowledge : {true, false})
-    for (const unsigned int seed : {1u, 2u, 5u})
-    {
-      const auto ompl_rrt = grow(clutter, knowledge, seed, [](const ompl::control::SpaceInformationPtr& si) {
-        return std::make_shared<ompl::control::RRT>(si);
-      });
-      const auto batch_rrt = grow(clutter, knowledge, seed, [](const ompl::control::SpaceInformationPtr& si) {
-        return std::make_shared<BatchRRT>(si, std::vector<ompl::control::SpaceInformationPtr>{}, true);
-      });
-      ASSERT_TRUE(ompl_rrt.exact) << (knowledge ? "knowledge" : "baseline") << " seed " << seed;
-      EXPECT_TRUE(batch_rrt.exact);
-      EXPECT_EQ(batch_rrt.states, ompl_rrt.states) << (knowledge ? "knowledge" : "baseline") << " seed " << seed;
-      EXPECT_EQ(batch_rrt.path, ompl_rrt.path) << (knowledge ? "knowledge" : "baseline") << " seed " << seed;
-    }
+  for (const bool intermediate : {false, true})
+    for (const bool knowledge : {true, false})
+      for (const unsigned int seed : {1u, 2u, 5u})
+      {
+        const std::string what = std::string(intermediate ? "intermediate states, " : "") +
+                                 (knowledge ? "knowledge" : "baseline") + " seed " + std::to_string(seed);
+        const auto ompl_rrt = grow(clutter, knowledge, seed, [intermediate](const ompl::control::SpaceInformationPtr& si) {
+          auto rrt = std::make_shared<ompl::control::RRT>(si);
+          rrt->setIntermediateStates(intermediate);
+          return rrt;
+        });
+        const auto batch_rrt = grow(clutter, knowledge, seed, [intermediate](const ompl::control::SpaceInformationPtr& si) {
+          auto rrt = std::make_shared<BatchRRT>(si, std::vector<ompl::control::SpaceInformationPtr>{}, true);
+          rrt->setIntermediateStates(intermediate);
+          return rrt;
+        });
+        ASSERT_TRUE(ompl_rrt.exact) << what;
+        EXPECT_TRUE(batch_rrt.exact) << what;
+        EXPECT_EQ(batch_rrt.states, ompl_rrt.states) << what;
+        EXPECT_EQ(batch_rrt.path, ompl_rrt.path) << what;
+      }
 }
 
 TEST(BatchRRT, TheFirstPropagatorMustBeThePlannersOwn)
@@ -196,4 +205,31 @@ TEST(BatchRRT, AReasonerThatFailsWhileTwoThreadsPlanEndsThePlanWithItsError)
   const auto failed = planner.plan(request);
   EXPECT_FALSE(failed.success);
   EXPECT_NE(failed.message.find("the reasoner is gone (test)"), std::string::npos) << failed.message;
+}
+
+TEST(BatchRRT, WithIntermediateStatesEveryPropagationStepJoinsTheTree)
+{
+  // OMPL RRT's "intermediate_states", with one thread and with two: the tree holds each step of a motion
+  ASSERT_TRUE(odeRandomPerThread());
+  MotionPlanner planner(paperRoom(), reasoner());
+  const double speed = PlanningSetup(paperRoom(), reasoner(), PlanningOptions()).knowledge().task.max_speed;
+  for (const unsigned int threads : {1u, 2u})
+  {
+    PlanRequest request;
+    request.planner = "RRT";
+    request.seed = 3;
+    request.parameters.threads = threads;
+    const auto whole = planner.plan(request);
+    request.parameters.ompl_parameters = {{"intermediate_states", "1"}};
+    const auto stepwise = planner.plan(request);
+    ASSERT_TRUE(whole.success) << whole.message;
+    ASSERT_TRUE(stepwise.success) << stepwise.message;
+    EXPECT_GT(stepwise.tree_states, whole.tree_states) << threads << " thread(s)";
+    // every edge of the tree is one propagation step: its robot moves about a step at the robot's speed (a
+    // whole motion, up to max_control_steps steps, moves it further)
+    const double reach = 1.5 * std::sqrt(2.0) * speed * PlannerParameters().propagation_step;
+    for (const auto& [from, to] : stepwise.tree)
+      EXPECT_LE(std::hypot(to.x - from.x, to.y - from.y), reach + 1e-9) << threads << " thread(s)";
+    expectSameAnswerTwice(planner, request, "intermediate states, " + std::to_string(threads) + " thread(s)");
+  }
 }
