@@ -5,10 +5,16 @@
 #include "ontological_planner/planning_setup.h"
 #include "ontological_planner/prolog_reasoner.h"
 
+#include <ompl/control/PlannerData.h>
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace test_support
 {
@@ -34,6 +40,40 @@ inline size_t bodyIndex(const Scene& scene, const std::string& name)
     if (scene.bodies[i].name == name)
       return i;
   return scene.bodies.size();
+}
+
+/**
+ * Expects of every edge of the tree the setup's planner grew (at least min_edges) that it is its control propagated
+ * from the parent for its duration, valid to the child's state exactly. Returns how many edges one step more
+ * would have made invalid (motions kept up to their first invalid state).
+ */
+inline unsigned int expectEdgesArePropagations(PlanningSetup& setup, unsigned int min_edges, const std::string& what)
+{
+  const auto& si = setup.spaceInformation();
+  ompl::control::PlannerData data(si);  // with the controls of the edges
+  setup.simpleSetup().getPlannerData(data);
+  EXPECT_GE(data.numEdges(), min_edges) << what;
+  const size_t bytes = setup.physics().stateDimension() * sizeof(double);
+  ompl::base::ScopedState<> end(si->getStateSpace()), further(si->getStateSpace());
+  unsigned int truncated = 0;
+  for (unsigned int v = 0; v < data.numVertices(); ++v)
+  {
+    std::vector<unsigned int> children;
+    data.getEdges(v, children);
+    for (const unsigned int w : children)
+    {
+      const auto& edge = static_cast<const ompl::control::PlannerDataEdgeControl&>(data.getEdge(v, w));
+      const auto steps = static_cast<unsigned int>(std::lround(edge.getDuration() / si->getPropagationStepSize()));
+      const auto* from = data.getVertex(v).getState();
+      EXPECT_GE(steps, si->getMinControlDuration()) << what;
+      EXPECT_EQ(si->propagateWhileValid(from, edge.getControl(), static_cast<int>(steps), end.get()), steps) << what;
+      EXPECT_TRUE(si->isValid(data.getVertex(w).getState())) << what;
+      EXPECT_EQ(std::memcmp(stateValues(end.get()), stateValues(data.getVertex(w).getState()), bytes), 0)
+          << what << ": edge " << v << " -> " << w;
+      truncated += si->propagateWhileValid(from, edge.getControl(), static_cast<int>(steps + 1), further.get()) == steps;
+    }
+  }
+  return truncated;
 }
 
 /** Propagates from a state holding the robot at (x, y), commanding (vx, vy) for duration seconds. */

@@ -190,6 +190,21 @@ class PlannerNode(unittest.TestCase):
         self.assertFalse(refused.success)
         self.assertIn("threads must be between 1 and 64", refused.message)
 
+    def test_parallel_mode_one_tree_grows_one_kpiece1_tree_with_all_threads(self):
+        one_tree = ["threads=2", "parallel_mode=one_tree"]
+        response = self.request("KPIECE1", 3, parameters=one_tree)
+        self.assertTrue(response.success, response.message)
+        self.check_solution(response)
+        self.assertEqual(response.seed, 3)
+        again = self.request("KPIECE1", 3, parameters=one_tree)
+        self.assertEqual(again.tree_states, response.tree_states)
+        self.assertEqual(robot_path_of(again), robot_path_of(response))
+        for parameters, expected in [(["threads=2", "parallel_mode=fastest"], "parallel_mode must be auto, race or one_tree"),
+                                     (["parallel_mode=one_tree"], "only KPIECE1 and RRT grow one tree")]:
+            refused = self.request("PDST", 1, parameters=parameters)
+            self.assertFalse(refused.success)
+            self.assertIn(expected, refused.message)
+
     def test_tree_only_when_asked(self):
         self.assertEqual(len(self.request("KPIECE1", 1).tree_edges), 0)
         with_tree = self.request("KPIECE1", 1, return_tree=True)

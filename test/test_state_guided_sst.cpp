@@ -6,13 +6,11 @@
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/control/PathControl.h>
-#include <ompl/control/PlannerData.h>
 #include <ompl/util/Console.h>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstring>
 #include <memory>
 
 using namespace test_support;
@@ -57,33 +55,8 @@ TEST(StateGuidedSST, EveryEdgeIsItsControlPropagatedFromTheParentSomeUpToAnInval
   {
     SSTProblem problem(clutter, knowledge, 2);
     ASSERT_EQ(problem.setup->simpleSetup().solve(10.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
-    const auto& si = problem.setup->spaceInformation();
-    ompl::control::PlannerData data(si);  // with the controls of the edges
-    problem.setup->simpleSetup().getPlannerData(data);
-    ASSERT_GT(data.numEdges(), 10u);
-    const size_t bytes = problem.setup->physics().stateDimension() * sizeof(double);
-    ompl::base::ScopedState<> end(si->getStateSpace());
-    unsigned int truncated = 0;
-    for (unsigned int v = 0; v < data.numVertices(); ++v)
-    {
-      std::vector<unsigned int> children;
-      data.getEdges(v, children);
-      for (const unsigned int w : children)
-      {
-        const auto& edge = static_cast<const ompl::control::PlannerDataEdgeControl&>(data.getEdge(v, w));
-        const auto steps = static_cast<unsigned int>(std::lround(edge.getDuration() / si->getPropagationStepSize()));
-        EXPECT_GE(steps, si->getMinControlDuration());
-        EXPECT_EQ(si->propagateWhileValid(data.getVertex(v).getState(), edge.getControl(), static_cast<int>(steps),
-                                          end.get()),
-                  steps);
-        EXPECT_TRUE(si->isValid(data.getVertex(w).getState()));
-        EXPECT_EQ(std::memcmp(stateValues(end.get()), stateValues(data.getVertex(w).getState()), bytes), 0);
-        // a motion kept up to its first invalid state: one step more would not have been valid
-        ompl::base::ScopedState<> further(si->getStateSpace());
-        truncated += si->propagateWhileValid(data.getVertex(v).getState(), edge.getControl(),
-                                             static_cast<int>(steps + 1), further.get()) == steps;
-      }
-    }
+    // a motion kept up to its first invalid state: one step more would not have been valid
+    const unsigned int truncated = expectEdgesArePropagations(*problem.setup, 10, knowledge ? "knowledge" : "baseline");
     EXPECT_GT(truncated, 0u) << (knowledge ? "knowledge" : "baseline");
   }
 }

@@ -1,6 +1,6 @@
 // One planning run, in process (ROS-free): the unit of work of scripts/benchmark_suite.
-//   plan_once SCENE_YAML PLANNER knowledge|baseline SEED TIME_LIMIT [HEADING_BIAS|- [THREADS]]
-// ("-": the default heading bias). Prints one JSON object with the run's figures; exit 0 whether solved or not, 1 when the run could not be
+//   plan_once SCENE_YAML PLANNER knowledge|baseline SEED TIME_LIMIT [HEADING_BIAS|- [THREADS [PARALLEL_MODE]]]
+// ("-": the default heading bias; PARALLEL_MODE auto, race or one_tree as PlannerParameters::parallel_mode). Prints one JSON object with the run's figures; exit 0 whether solved or not, 1 when the run could not be
 // made (a broken scene, OWL or request: the message goes to stderr), 2 on bad arguments.
 #include "ontological_planner/motion_planner.h"
 #include "ontological_planner/prolog_reasoner.h"
@@ -43,10 +43,10 @@ std::string stepsJson(const PlanResult& result)
 
 int main(int argc, char** argv)
 {
-  if (argc < 6 || argc > 8)
+  if (argc < 6 || argc > 9)
   {
-    std::fprintf(stderr,
-                 "usage: plan_once SCENE_YAML PLANNER knowledge|baseline SEED TIME_LIMIT [HEADING_BIAS|- [THREADS]]\n");
+    std::fprintf(stderr, "usage: plan_once SCENE_YAML PLANNER knowledge|baseline SEED TIME_LIMIT "
+                         "[HEADING_BIAS|- [THREADS [PARALLEL_MODE]]]\n");
     return 2;
   }
   const std::string mode = argv[3];
@@ -69,6 +69,8 @@ int main(int argc, char** argv)
       request.parameters.heading_bias = std::stod(argv[6]);
     if (argc >= 8)
       request.parameters.threads = static_cast<unsigned int>(std::stoul(argv[7]));
+    if (argc >= 9)
+      request.parameters.parallel_mode = argv[8];
     MotionPlanner planner(scene, reasoner);
     const PlanResult r = planner.plan(request);
     if (!r.attempted)
@@ -77,12 +79,13 @@ int main(int argc, char** argv)
       return 1;
     }
     std::printf(
-        "{\"scene\": %s, \"planner\": %s, \"mode\": %s, \"seed\": %u, \"threads\": %u, \"answer_seed\": %u, "
+        "{\"scene\": %s, \"planner\": %s, \"mode\": %s, \"seed\": %u, \"threads\": %u, \"parallel_mode\": %s, "
+        "\"answer_seed\": %u, "
         "\"time\": %.6f, \"solved\": %s, "
         "\"exact\": %s, \"infeasible\": %s, \"approximate\": %s, \"solution_difference\": %.6f, \"solution_length\": %.6f, "
         "\"graph_states\": %u, \"reasoner_queries\": %zu, \"cache_hits\": %zu, \"message\": %s, \"steps\": [%s]}\n",
         jsonString(scene.name).c_str(), jsonString(request.planner).c_str(), jsonString(mode).c_str(), request.seed,
-        request.parameters.threads, r.seed, r.planning_time, r.success ? "true" : "false", r.exact ? "true" : "false", r.infeasible ? "true" : "false",
+        request.parameters.threads, jsonString(request.parameters.parallel_mode).c_str(), r.seed, r.planning_time, r.success ? "true" : "false", r.exact ? "true" : "false", r.infeasible ? "true" : "false",
         !r.exact && r.solution_length > 0 ? "true" : "false", r.solution_difference, r.solution_length, r.tree_states,
         r.knowledge.reasoner_queries, r.knowledge.cache_hits, jsonString(r.message).c_str(), stepsJson(r).c_str());
   }

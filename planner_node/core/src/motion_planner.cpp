@@ -1,6 +1,7 @@
 #include "ontological_planner/motion_planner.h"
 #include "ontological_planner/plan_explanation.h"
 
+#include "ontological_planner/batch_kpiece1.h"
 #include "ontological_planner/batch_rrt.h"
 #include "ontological_planner/knowledge_control_sampler.h"
 #include "ontological_planner/state_guided_sst.h"
@@ -9,10 +10,10 @@
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/control/PathControl.h>
 #include <ompl/control/planners/est/EST.h>
-#include <ompl/control/planners/kpiece/KPIECE1.h>
 #include <ompl/control/planners/pdst/PDST.h>
 #include <ompl/util/Console.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -45,10 +46,11 @@ ompl::base::PlannerTerminationCondition terminationCondition(const PlanRequest& 
 
 constexpr unsigned int kMaxThreads = 64;
 
-template <typename Planner>
-ompl::base::PlannerPtr withGoalBias(const ompl::control::SpaceInformationPtr& si, double goal_bias)
+template <typename Planner, typename... Arguments>
+ompl::base::PlannerPtr withGoalBias(const ompl::control::SpaceInformationPtr& si, double goal_bias,
+                                    Arguments&&... arguments)
 {
-  auto planner = std::make_shared<Planner>(si);
+  auto planner = std::make_shared<Planner>(si, std::forward<Arguments>(arguments)...);
   planner->setGoalBias(goal_bias);
   return planner;
 }
@@ -69,6 +71,19 @@ const std::vector<std::string>& plannerNames()
   return names;
 }
 
+const std::vector<std::string>& parallelModes()
+{
+  static const std::vector<std::string> modes{"auto", "race", "one_tree"};
+  return modes;
+}
+
+bool canGrowOneTree(const std::string& planner) { return planner == "KPIECE1" || planner == "RRT"; }
+
+bool growsOneTree(const std::string& planner, const std::string& parallel_mode)
+{
+  return parallel_mode == "one_tree" || (parallel_mode == "auto" && planner == "RRT");
+}
+
 ompl::base::PlannerPtr createPlanner(const std::string& name, const ompl::control::SpaceInformationPtr& si,
                                      const PlannerParameters& p,
                                      const std::vector<ompl::control::SpaceInformationPtr>& propagators,
@@ -76,13 +91,9 @@ ompl::base::PlannerPtr createPlanner(const std::string& name, const ompl::contro
 {
   ompl::base::PlannerPtr planner;
   if (name == "KPIECE1")
-    planner = withGoalBias<ompl::control::KPIECE1>(si, p.goal_bias);
+    planner = withGoalBias<BatchKPIECE1>(si, p.goal_bias, propagators, interchangeable_worlds);
   else if (name == "RRT")
-  {
-    auto rrt = std::make_shared<BatchRRT>(si, propagators, interchangeable_worlds);
-    rrt->setGoalBias(p.goal_bias);
-    planner = rrt;
-  }
+    planner = withGoalBias<BatchRRT>(si, p.goal_bias, propagators, interchangeable_worlds);
   else if (name == "PDST")
     planner = withGoalBias<ompl::control::PDST>(si, p.goal_bias);
   else if (name == "SST")
@@ -128,6 +139,13 @@ std::optional<std::string> requestProblem(const PlanRequest& request)
     return "threads must be between 1 and " + std::to_string(kMaxThreads) + ", got " + std::to_string(threads);
   if (threads > 1 && !odeRandomPerThread())
     return "threads > 1 needs ODE's random numbers per thread: link op_core before libode";
+  const std::string& mode = request.parameters.parallel_mode;
+  const auto& modes = parallelModes();
+  if (std::find(modes.begin(), modes.end(), mode) == modes.end())
+    return "parallel_mode must be auto, race or one_tree, got '" + mode + "'";
+  if (mode == "one_tree" && !canGrowOneTree(request.planner))
+    return "parallel_mode one_tree: only KPIECE1 and RRT grow one tree with several threads (" + request.planner +
+           " races instances: parallel_mode race or auto)";
   const PlannerParameters& p = request.parameters;
   if (!(p.goal_bias >= 0.0 && p.goal_bias <= 1.0))
     return "goal_bias must be a probability in [0, 1], got " + std::to_string(p.goal_bias);
@@ -161,11 +179,13 @@ PlanResult MotionPlanner::plan(const PlanRequest& request)
     result.seed = request.seed;
     if (request.use_knowledge && provenInfeasible(result))  // the baseline plans on: it is the comparison
       return result;
-    // RRT grows one tree, propagating `threads` expansions at a time in as many worlds (BatchRRT); the others
-    // race `threads` instances: instance i plans with seed + i, each problem set up after its seed
-    const bool batched = request.planner == "RRT";
+    // one tree whose expansions `threads` worlds propagate at once (parallel_mode), or `threads` racing
+    // instances: instance i plans with seed + i, each problem set up after its seed
+    const bool batched = growsOneTree(request.planner, request.parameters.parallel_mode);
     const unsigned int instances = batched ? 1 : threads;
-    std::vector<ompl::control::SpaceInformationPtr> propagators{setups.front()->spaceInformation()};
+    std::vector<ompl::control::SpaceInformationPtr> propagators;  // a batch planner's worlds, its own first
+    if (batched)
+      propagators.push_back(setups.front()->spaceInformation());
     std::vector<std::unique_ptr<PlanningSetup>> workers;
     for (unsigned int w = 1; batched && w < threads; ++w)
     {

@@ -75,6 +75,7 @@ void visitParameters(core::PlannerParameters& p, Visit visit)
   visit("max_control_steps", p.max_control_steps);
   visit("projection_cell", p.projection_cell);
   visit("threads", p.threads);
+  visit("parallel_mode", p.parallel_mode);
 }
 
 void readParameter(const ros::NodeHandle& nh, const std::string& name, double& value)
@@ -92,6 +93,14 @@ void readParameter(const ros::NodeHandle& nh, const std::string& name, unsigned 
     throw std::invalid_argument("parameter " + nh.resolveName(name) + ": a non-negative integer expected");
   value = static_cast<unsigned int>(number);
 }
+
+void readParameter(const ros::NodeHandle& nh, const std::string& name, std::string& value)
+{
+  if (nh.hasParam(name) && !nh.getParam(name, value))
+    throw std::invalid_argument("parameter " + nh.resolveName(name) + ": a string expected");
+}
+
+void parseParameter(const std::string& /*name*/, const std::string& text, std::string& value) { value = text; }
 
 void parseParameter(const std::string& name, const std::string& text, double& value)
 {

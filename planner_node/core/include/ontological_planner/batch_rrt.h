@@ -13,30 +13,20 @@ namespace ontological_planner::core
 {
 /**
  * \brief The planner behind "RRT": OMPL's control RRT whose expansions are propagated several at a time, spread
- * over its propagators' physics worlds (one per thread of PlannerParameters::threads).
+ * over its propagators' physics worlds (one per thread of PlannerParameters::threads; BatchPropagation).
  *
  * With one propagator it draws and adds one expansion at a time as OMPL's RRT does, and grows the same tree. With
  * n propagators each iteration draws a batch of expansions from the tree as it stands (for each: a target, the
  * nearest tree state, a control from that state and a duration, in that order from the planner's own samplers),
  * propagates them at once, and adds the valid ones in the order drawn, stopping at the first that reaches the
- * goal. A batch holds one expansion per kTreeStatesPerExpansion tree states, at least n and at most
- * kExpansionsPerWorker * n: the draws of a batch miss each other's results, which matters less the larger the
- * tree (a tree that grows a path towards the goal, as knowledge leads it, is not slowed by 8 draws from one tree
- * state), and more expansions per worker balance the workers better. The draws and their order do not depend
- * on the threads' timing, nor does what a propagation gives: the same seed and number of propagators give the
- * same tree.
- *
- * Who propagates which expansion: with interchangeable worlds (a propagation's result is the same in any of
- * them), each worker takes the longest expansion not yet taken as it comes free; otherwise each worker gets a
- * fixed share, the longest first to the least loaded, by the drawn durations.
- *
- * The propagators are the space informations of separate planning setups over the same scene and knowledge;
- * the first is the planner's own. Propagation in the others must touch nothing the planner's thread uses.
+ * goal. The draws and their order do not depend on the threads' timing, nor does what a propagation gives: the
+ * same seed and number of propagators give the same tree.
  */
 class BatchRRT : public ompl::base::Planner
 {
 public:
-  /** \brief propagators: the SpaceInformation of each world, propagators[0] == si (none: si alone). */
+  /** \brief propagators: the SpaceInformation of each world, propagators[0] == si (none: si alone); interchangeable
+   * worlds: a propagation gives the same in any of them (BatchPropagation). */
   BatchRRT(const ompl::control::SpaceInformationPtr& si, std::vector<ompl::control::SpaceInformationPtr> propagators,
            bool interchangeable_worlds);
   ~BatchRRT() override;
@@ -51,9 +41,6 @@ public:
   /** \brief Keep every propagation step's state in the tree (OMPL RRT's "intermediate_states"). */
   void setIntermediateStates(bool keep) { intermediate_states_ = keep; }
   bool getIntermediateStates() const { return intermediate_states_; }
-
-  static constexpr unsigned int kExpansionsPerWorker = 4;     ///< at most, per batch
-  static constexpr unsigned int kTreeStatesPerExpansion = 32; ///< of a batch (chain_2/chain_3 runs: 32 beat 8 and 16)
 
 private:
   struct Motion
@@ -74,15 +61,10 @@ private:
     unsigned int valid_steps{0};             ///< steps propagated before the first invalid state
   };
 
-  /** The batch's indices, longest duration first (the earliest drawn first on a tie). */
-  static void longestFirst(const std::vector<Expansion>& batch, size_t size, std::vector<size_t>& order);
-  /** Fixed shares of a batch in that order, each expansion to the worker with the fewest steps so far. */
-  static void share(const std::vector<Expansion>& batch, const std::vector<size_t>& order,
-                    std::vector<std::vector<size_t>>& shares);
   /** Draws expansion e from the tree as it stands. */
   void draw(Expansion& e, ompl::base::State* target, ompl::base::GoalSampleableRegion* goal);
-  /** Propagates e in the world of propagators_[worker] (any thread). */
-  void propagate(Expansion& e, unsigned int worker) const;
+  /** Propagates e in the world of propagator (any thread). */
+  void propagate(Expansion& e, const ompl::control::SpaceInformation& propagator) const;
   /** Adds e's valid states to the tree; the goal distance of the last; true when it satisfies the goal. */
   bool add(Expansion& e, ompl::base::Goal& goal, Motion*& solution, Motion*& closest, double& closest_distance);
   void freeMemory();

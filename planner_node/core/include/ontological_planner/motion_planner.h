@@ -113,10 +113,20 @@ bool bodyMoved(const PlanResult& result, size_t body);
 /** \brief Names of the planners create() knows. */
 const std::vector<std::string>& plannerNames();
 
+/** \brief The values of PlannerParameters::parallel_mode. */
+const std::vector<std::string>& parallelModes();
+
+/** \brief Whether the planner can grow one tree whose expansions several worlds propagate at once (KPIECE1:
+ * BatchKPIECE1, RRT: BatchRRT). */
+bool canGrowOneTree(const std::string& planner);
+
+/** \brief Whether a request for the planner in that parallel_mode grows one tree (else it races instances). */
+bool growsOneTree(const std::string& planner, const std::string& parallel_mode);
+
 /**
  * \brief Creates a planner by name with its parameters (goal_bias, then ompl_parameters through its ParamSet).
- * RRT is BatchRRT, propagating in each of propagators at once (none: in si's world alone), whose worlds are
- * interchangeable when a propagation gives the same in each.
+ * KPIECE1 is BatchKPIECE1 and RRT BatchRRT, propagating in each of propagators at once (none: in si's world
+ * alone), whose worlds are interchangeable when a propagation gives the same in each.
  * \throws std::invalid_argument for an unknown planner, an unknown OMPL parameter or a value it refuses.
  */
 ompl::base::PlannerPtr createPlanner(const std::string& name, const ompl::control::SpaceInformationPtr& si,
@@ -163,7 +173,8 @@ private:
   bool provenInfeasible(PlanResult& result);
   /** What the plan started from: the robot, the goal radius and the regions with their validity. */
   void describeStart(const PlanningSetup& setup, PlanResult& result);
-  /** setUpPlanningProblem with the request's planner (RRT propagating in propagators), its samplers allocated. */
+  /** setUpPlanningProblem with the request's planner (a batch planner propagating in propagators), its samplers
+   * allocated. */
   static void setUpInstance(PlanningSetup& setup, const PlanRequest& request,
                             const std::vector<ompl::control::SpaceInformationPtr>& propagators);
   /** Has the planner allocate its samplers now, while OMPL's seed sequence is this instance's alone. */

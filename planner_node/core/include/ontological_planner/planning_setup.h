@@ -27,12 +27,16 @@ struct PlannerParameters
   unsigned int min_control_steps{1};  ///< shortest control duration, in propagation steps
   unsigned int max_control_steps{20}; ///< longest control duration, in propagation steps
   double projection_cell{0.25};       ///< m, cell size of the projection (robot position, push displacement)
-  /// threads a request plans with, each with its own ODE world. 1: the same seed gives the same tree. RRT
-  /// grows one tree, propagating `threads` expansions at a time (BatchRRT): the same seed and number of threads
-  /// give the same tree. The other planners race `threads` instances with seeds seed, seed + 1, ...; the first
-  /// exact, re-simulated solution wins: the answer is the winner's (PlanResult::seed names it), which one wins
-  /// depends on the scheduler, and a run of 1 thread with the winner's seed gives the same answer
+  /// threads a request plans with, each with its own ODE world. 1: the same seed gives the same tree. More: as
+  /// parallel_mode says
   unsigned int threads{1};
+  /// how more than one thread plans. "one_tree" (KPIECE1, RRT): one tree whose expansions the threads propagate
+  /// at once (BatchKPIECE1, BatchRRT): the same seed and number of threads give the same tree. "race": the
+  /// planner's instances with seeds seed, seed + 1, ... race; the first exact, re-simulated solution wins: the
+  /// answer is the winner's (PlanResult::seed names it), which one wins depends on the scheduler, and a run of 1
+  /// thread with the winner's seed gives the same answer. "auto": one_tree for RRT, race for the others (the
+  /// faster on the benchmark, doc/benchmark/RESULTS.md "Scale and speed")
+  std::string parallel_mode{"auto"};
   /** OMPL parameters of the planner by name (its ParamSet, e.g. {"range", "0.5"}), set after the above. */
   std::vector<std::pair<std::string, std::string>> ompl_parameters;
 };

@@ -1,0 +1,219 @@
+// gtest (ROS-free): the planner behind "KPIECE1" is OMPL's KPIECE1 with one world; with several it grows one
+// tree of true propagations, the same for a seed; parallel_mode chooses one tree or racing instances.
+#include "core_fixture.h"
+#include "ontological_planner/batch_kpiece1.h"
+#include "ontological_planner/motion_planner.h"
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/control/PathControl.h>
+#include <ompl/util/Console.h>
+
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <vector>
+
+using namespace test_support;
+
+namespace
+{
+/**
+ * A KPIECE1 problem over scene as MotionPlanner poses it, its planner made by make from the setup's worlds, solved
+ * at once (OMPL's seed sequence and the reasoner's world belong to one problem at a time).
+ */
+struct KpieceProblem
+{
+  using Make = std::function<ompl::base::PlannerPtr(const std::vector<ompl::control::SpaceInformationPtr>&)>;
+
+  KpieceProblem(const Scene& scene, bool knowledge, unsigned int seed, unsigned int worlds, const Make& make)
+  {
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    ompl::RNG::setSeed(seed);
+    PlanningOptions options;
+    options.use_knowledge = knowledge;
+    options.reasoner_lock = &reasoner_lock;  // the worlds' threads ask the one reasoner in turn
+    const AbstractKnowledge abstract = formulateOntology(reasoner(), scene);  // once, as MotionPlanner does
+    for (unsigned int w = 0; w < worlds; ++w)
+      setups.push_back(std::make_unique<PlanningSetup>(scene, reasoner(), options, abstract));
+    PlanRequest request;
+    request.seed = seed;
+    setUpPlanningProblem(*setups.front(), request, [&](const ompl::control::SpaceInformationPtr& si) {
+      std::vector<ompl::control::SpaceInformationPtr> propagators{si};
+      for (unsigned int w = 1; w < worlds; ++w)
+        propagators.push_back(setups[w]->spaceInformation());
+      return make(propagators);
+    });
+    status = setups.front()->simpleSetup().solve(10.0);
+  }
+
+  unsigned int treeStates() const
+  {
+    ompl::base::PlannerData data(setups.front()->spaceInformation());
+    setups.front()->simpleSetup().getPlannerData(data);
+    return data.numVertices();
+  }
+
+  std::vector<double> path() const
+  {
+    std::vector<double> values;
+    const auto& ss = setups.front()->simpleSetup();
+    if (ss.haveSolutionPath())
+      for (const auto* state : ss.getSolutionPath().getStates())
+        for (unsigned int i = 0; i < setups.front()->spaceInformation()->getStateDimension(); ++i)
+          values.push_back(stateValues(state)[i]);
+    return values;
+  }
+
+  std::mutex reasoner_lock;
+  std::vector<std::unique_ptr<PlanningSetup>> setups;
+  ompl::base::PlannerStatus status;
+};
+
+KpieceProblem::Make batchKpiece1(bool interchangeable = true)
+{
+  return [interchangeable](const std::vector<ompl::control::SpaceInformationPtr>& propagators) {
+    return std::make_shared<BatchKPIECE1>(propagators.front(), propagators, interchangeable);
+  };
+}
+}  // namespace
+
+TEST(BatchKPIECE1, WithOneWorldItGrowsTheTreeOfOmplsKPIECE1)
+{
+  const Scene clutter = loadScene(kSource + "/scenes/clutter_8/scene.yaml");
+  for (const bool knowledge : {true, false})
+    for (const unsigned int seed : {1u, 2u, 5u})
+    {
+      const std::string what = std::string(knowledge ? "knowledge" : "baseline") + " seed " + std::to_string(seed);
+      KpieceProblem ompl_kpiece(clutter, knowledge, seed, 1, [](const auto& propagators) {
+        return std::make_shared<ompl::control::KPIECE1>(propagators.front());
+      });
+      KpieceProblem batch_kpiece(clutter, knowledge, seed, 1, batchKpiece1());
+      ASSERT_EQ(ompl_kpiece.status, ompl::base::PlannerStatus::EXACT_SOLUTION) << what;
+      EXPECT_EQ(batch_kpiece.status, ompl::base::PlannerStatus::EXACT_SOLUTION) << what;
+      EXPECT_EQ(batch_kpiece.treeStates(), ompl_kpiece.treeStates()) << what;
+      EXPECT_EQ(batch_kpiece.path(), ompl_kpiece.path()) << what;
+    }
+}
+
+TEST(BatchKPIECE1, TheFirstPropagatorMustBeThePlannersOwn)
+{
+  PlanningSetup one(paperRoom(), reasoner(), PlanningOptions()), other(paperRoom(), reasoner(), PlanningOptions());
+  EXPECT_THROW(BatchKPIECE1(one.spaceInformation(), {other.spaceInformation(), one.spaceInformation()}, true),
+               std::invalid_argument);
+}
+
+TEST(BatchKPIECE1, WithTwoWorldsEveryEdgeIsItsControlPropagatedFromTheParent)
+{
+  // each expansion's states come from the world that propagated it; an edge mixed up with another expansion's,
+  // or cut at the wrong step, propagates to another state
+  ASSERT_TRUE(odeRandomPerThread());
+  const Scene clutter = loadScene(kSource + "/scenes/clutter_8/scene.yaml");
+  for (const bool knowledge : {true, false})
+  {
+    KpieceProblem problem(clutter, knowledge, 2, 2, batchKpiece1());
+    ASSERT_EQ(problem.status, ompl::base::PlannerStatus::EXACT_SOLUTION);
+    expectEdgesArePropagations(*problem.setups.front(), 20, knowledge ? "knowledge" : "baseline");
+  }
+}
+
+TEST(BatchKPIECE1, TwoWorldsGiveTheSameTreeForTheSameSeedAndNotOneWorldsTree)
+{
+  // interchangeable worlds (clutter_8) and fixed shares (carry_to_target with knowledge: a gripper)
+  ASSERT_TRUE(odeRandomPerThread());
+  const std::vector<std::pair<std::string, bool>> cases{{"clutter_8", true}, {"clutter_8", false},
+                                                       {"carry_to_target", true}};
+  for (const auto& [name, knowledge] : cases)
+  {
+    const Scene scene = loadScene(kSource + "/scenes/" + name + "/scene.yaml");
+    const bool interchangeable = !(knowledge && name == "carry_to_target");
+    const std::string what = name + (knowledge ? " knowledge" : " baseline");
+    std::vector<unsigned int> states;
+    std::vector<std::vector<double>> paths;
+    for (const unsigned int worlds : {2u, 2u, 1u})
+    {
+      const KpieceProblem problem(scene, knowledge, 3, worlds, batchKpiece1(interchangeable));
+      ASSERT_EQ(problem.status, ompl::base::PlannerStatus::EXACT_SOLUTION) << what << ", " << worlds << " world(s)";
+      states.push_back(problem.treeStates());
+      paths.push_back(problem.path());
+    }
+    EXPECT_EQ(states[0], states[1]) << what;
+    EXPECT_EQ(paths[0], paths[1]) << what;
+    EXPECT_NE(paths[0], paths[2]) << what << ": the batches drew as one world does";
+  }
+}
+
+namespace
+{
+PlanRequest twoThreads(const std::string& planner, const std::string& parallel_mode, unsigned int seed)
+{
+  PlanRequest request;
+  request.planner = planner;
+  request.seed = seed;
+  request.use_knowledge = false;
+  request.parameters.threads = 2;
+  request.parameters.parallel_mode = parallel_mode;
+  return request;
+}
+}  // namespace
+
+TEST(ParallelMode, OneTreeAnswersWithTheRequestsSeedTheSameTreeEachTime)
+{
+  ASSERT_TRUE(odeRandomPerThread());
+  const Scene chain = loadScene(kSource + "/scenes/chain_2/scene.yaml");
+  MotionPlanner planner(chain, reasoner());
+  for (const std::string name : {"KPIECE1", "RRT"})
+    for (const unsigned int seed : {1u, 4u})
+    {
+      const auto request = twoThreads(name, "one_tree", seed);
+      const auto first = planner.plan(request);
+      const auto again = planner.plan(request);
+      ASSERT_TRUE(first.success) << name << ": " << first.message;
+      ASSERT_TRUE(again.success) << name << ": " << again.message;
+      EXPECT_EQ(first.seed, seed) << name;
+      EXPECT_EQ(again.seed, seed) << name;
+      EXPECT_EQ(first.tree_states, again.tree_states) << name << " seed " << seed;
+      EXPECT_EQ(first.trajectory.size(), again.trajectory.size()) << name << " seed " << seed;
+    }
+}
+
+TEST(ParallelMode, RaceAnswersWithTheWinnersSeedAndItsTreeOfOneThread)
+{
+  ASSERT_TRUE(odeRandomPerThread());
+  const Scene chain = loadScene(kSource + "/scenes/chain_2/scene.yaml");
+  MotionPlanner planner(chain, reasoner());
+  for (const std::string name : {"KPIECE1", "RRT"})
+  {
+    const auto raced = planner.plan(twoThreads(name, "race", 4));
+    ASSERT_TRUE(raced.success) << name << ": " << raced.message;
+    ASSERT_TRUE(raced.seed == 4u || raced.seed == 5u) << name << ": seed " << raced.seed;
+    auto alone = twoThreads(name, "race", raced.seed);
+    alone.parameters.threads = 1;
+    const auto again = planner.plan(alone);
+    ASSERT_TRUE(again.success) << name << ": " << again.message;
+    EXPECT_EQ(again.tree_states, raced.tree_states) << name << ": the winner's tree is its one-thread tree";
+  }
+}
+
+TEST(ParallelMode, UnknownModesAndOneTreeForARacingPlannerAreRefused)
+{
+  MotionPlanner planner(paperRoom(), reasoner());
+  const auto unknown = planner.plan(twoThreads("KPIECE1", "fastest", 1));
+  EXPECT_FALSE(unknown.attempted);
+  EXPECT_NE(unknown.message.find("parallel_mode must be auto, race or one_tree, got 'fastest'"), std::string::npos)
+      << unknown.message;
+  for (const std::string name : {"PDST", "SST", "EST"})
+  {
+    const auto refused = planner.plan(twoThreads(name, "one_tree", 1));
+    EXPECT_FALSE(refused.attempted) << name;
+    EXPECT_NE(refused.message.find("only KPIECE1 and RRT grow one tree"), std::string::npos) << refused.message;
+    auto race = twoThreads(name, "race", 1);
+    race.use_knowledge = true;
+    EXPECT_TRUE(planner.plan(race).success) << name;
+  }
+  EXPECT_TRUE(growsOneTree("RRT", "auto"));
+  EXPECT_FALSE(growsOneTree("KPIECE1", "auto"));
+  EXPECT_TRUE(growsOneTree("KPIECE1", "one_tree"));
+  EXPECT_FALSE(growsOneTree("RRT", "race"));
+}
