@@ -204,6 +204,20 @@ class PlannerNode(unittest.TestCase):
             refused = self.request("PDST", 1, parameters=parameters)
             self.assertFalse(refused.success)
             self.assertIn(expected, refused.message)
+        # the node's ~parallel_mode, read at each request: a string
+        rospy.set_param("/planner/parallel_mode", 2)
+        try:
+            refused = self.request("KPIECE1", 3, parameters=["threads=2"])
+        finally:
+            rospy.delete_param("/planner/parallel_mode")
+        self.assertFalse(refused.success)
+        self.assertIn("parameter /planner/parallel_mode: a string expected", refused.message)
+        rospy.set_param("/planner/parallel_mode", "one_tree")
+        try:
+            from_the_node = self.request("KPIECE1", 3, parameters=["threads=2"])
+        finally:
+            rospy.delete_param("/planner/parallel_mode")
+        self.assertEqual(from_the_node.tree_states, response.tree_states)
 
     def test_tree_only_when_asked(self):
         self.assertEqual(len(self.request("KPIECE1", 1).tree_edges), 0)
