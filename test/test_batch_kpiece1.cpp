@@ -25,7 +25,8 @@ namespace
  */
 struct KpieceProblem
 {
-  using Make = std::function<ompl::base::PlannerPtr(const std::vector<ompl::control::SpaceInformationPtr>&)>;
+  using Make = std::function<ompl::base::PlannerPtr(const ompl::control::SpaceInformationPtr& si,
+                                                    const std::vector<ompl::control::SpaceInformationPtr>& propagators)>;
 
   KpieceProblem(const Scene& scene, bool knowledge, unsigned int seed, unsigned int worlds, const Make& make)
   {
@@ -35,15 +36,16 @@ struct KpieceProblem
     options.use_knowledge = knowledge;
     options.reasoner_lock = &reasoner_lock;  // the worlds' threads ask the one reasoner in turn
     const AbstractKnowledge abstract = formulateOntology(reasoner(), scene);  // once, as MotionPlanner does
-    for (unsigned int w = 0; w < worlds; ++w)
+    // the planner's own setup, and with more than one world one per thread (as MotionPlanner sets them up)
+    for (unsigned int w = 0; w < (worlds > 1 ? worlds + 1 : 1); ++w)
       setups.push_back(std::make_unique<PlanningSetup>(scene, reasoner(), options, abstract));
     PlanRequest request;
     request.seed = seed;
     setUpPlanningProblem(*setups.front(), request, [&](const ompl::control::SpaceInformationPtr& si) {
-      std::vector<ompl::control::SpaceInformationPtr> propagators{si};
-      for (unsigned int w = 1; w < worlds; ++w)
+      std::vector<ompl::control::SpaceInformationPtr> propagators;
+      for (size_t w = 1; w < setups.size(); ++w)
         propagators.push_back(setups[w]->spaceInformation());
-      return make(propagators);
+      return make(si, propagators);
     });
     status = setups.front()->simpleSetup().solve(10.0);
   }
@@ -73,8 +75,9 @@ struct KpieceProblem
 
 KpieceProblem::Make batchKpiece1(bool interchangeable = true)
 {
-  return [interchangeable](const std::vector<ompl::control::SpaceInformationPtr>& propagators) {
-    return std::make_shared<BatchKPIECE1>(propagators.front(), propagators, interchangeable);
+  return [interchangeable](const ompl::control::SpaceInformationPtr& si,
+                           const std::vector<ompl::control::SpaceInformationPtr>& propagators) {
+    return std::make_shared<BatchKPIECE1>(si, propagators, interchangeable);
   };
 }
 }  // namespace
@@ -86,8 +89,8 @@ TEST(BatchKPIECE1, WithOneWorldItGrowsTheTreeOfOmplsKPIECE1)
     for (const unsigned int seed : {1u, 2u, 5u})
     {
       const std::string what = std::string(knowledge ? "knowledge" : "baseline") + " seed " + std::to_string(seed);
-      KpieceProblem ompl_kpiece(clutter, knowledge, seed, 1, [](const auto& propagators) {
-        return std::make_shared<ompl::control::KPIECE1>(propagators.front());
+      KpieceProblem ompl_kpiece(clutter, knowledge, seed, 1, [](const auto& si, const auto&) {
+        return std::make_shared<ompl::control::KPIECE1>(si);
       });
       KpieceProblem batch_kpiece(clutter, knowledge, seed, 1, batchKpiece1());
       ASSERT_EQ(ompl_kpiece.status, ompl::base::PlannerStatus::EXACT_SOLUTION) << what;
@@ -97,11 +100,21 @@ TEST(BatchKPIECE1, WithOneWorldItGrowsTheTreeOfOmplsKPIECE1)
     }
 }
 
-TEST(BatchKPIECE1, TheFirstPropagatorMustBeThePlannersOwn)
+TEST(BatchKPIECE1, APropagatorOverAnotherWorldIsRefused)
 {
-  PlanningSetup one(paperRoom(), reasoner(), PlanningOptions()), other(paperRoom(), reasoner(), PlanningOptions());
-  EXPECT_THROW(BatchKPIECE1(one.spaceInformation(), {other.spaceInformation(), one.spaceInformation()}, true),
-               std::invalid_argument);
+  PlanningSetup room(paperRoom(), reasoner(), PlanningOptions());
+  const Scene clutter_8 = loadScene(kSource + "/scenes/clutter_8/scene.yaml");
+  PlanningSetup clutter(clutter_8, reasoner(), PlanningOptions());
+  try
+  {
+    BatchKPIECE1(room.spaceInformation(), {room.spaceInformation(), clutter.spaceInformation()}, true);
+    FAIL() << "a world of another scene was taken";
+  }
+  catch (const std::invalid_argument& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("BatchKPIECE1: a propagator over another world"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(BatchKPIECE1, WithTwoWorldsEveryEdgeIsItsControlPropagatedFromTheParent)
@@ -176,6 +189,25 @@ TEST(ParallelMode, OneTreeAnswersWithTheRequestsSeedTheSameTreeEachTime)
       EXPECT_EQ(first.tree_states, again.tree_states) << name << " seed " << seed;
       EXPECT_EQ(first.trajectory.size(), again.trajectory.size()) << name << " seed " << seed;
     }
+}
+
+TEST(ParallelMode, OneTreeIsTheSameWhereKappaHoldsAClearingPlan)
+{
+  // chain_3's clearing plan (four pushes) is computed from the poses a world first meets a situation at: the
+  // tree must not depend on which thread propagated what (these seeds gave two trees in four runs when the
+  // planner's own world propagated too)
+  ASSERT_TRUE(odeRandomPerThread());
+  const Scene chain = loadScene(kSource + "/scenes/chain_3/scene.yaml");
+  MotionPlanner planner(chain, reasoner());
+  for (const auto& [name, seed] : std::vector<std::pair<std::string, unsigned int>>{{"RRT", 11}, {"KPIECE1", 6}})
+  {
+    auto request = twoThreads(name, "one_tree", seed);
+    request.use_knowledge = true;
+    const auto first = planner.plan(request);
+    ASSERT_TRUE(first.success) << name << ": " << first.message;
+    for (int again = 0; again < 4; ++again)
+      EXPECT_EQ(planner.plan(request).tree_states, first.tree_states) << name << " seed " << seed;
+  }
 }
 
 TEST(ParallelMode, RaceAnswersWithTheWinnersSeedAndItsTreeOfOneThread)

@@ -82,11 +82,12 @@ TEST(BatchRRT, WithOneWorldItGrowsTheTreeOfOmplsRRT)
       }
 }
 
-TEST(BatchRRT, TheFirstPropagatorMustBeThePlannersOwn)
+TEST(BatchRRT, APropagatorOverAnotherWorldIsRefused)
 {
-  PlanningSetup one(paperRoom(), reasoner(), PlanningOptions()), other(paperRoom(), reasoner(), PlanningOptions());
-  EXPECT_THROW(BatchRRT(one.spaceInformation(), {other.spaceInformation(), one.spaceInformation()}, true),
-               std::invalid_argument);
+  PlanningSetup room(paperRoom(), reasoner(), PlanningOptions());
+  const Scene clutter_8 = loadScene(kSource + "/scenes/clutter_8/scene.yaml");
+  PlanningSetup clutter(clutter_8, reasoner(), PlanningOptions());
+  EXPECT_THROW(BatchRRT(room.spaceInformation(), {clutter.spaceInformation()}, true), std::invalid_argument);
 }
 
 namespace

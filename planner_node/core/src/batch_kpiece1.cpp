@@ -11,12 +11,10 @@ namespace ontological_planner::core
 {
 BatchKPIECE1::BatchKPIECE1(const ompl::control::SpaceInformationPtr& si,
                            std::vector<ompl::control::SpaceInformationPtr> propagators, bool interchangeable_worlds)
-  : ompl::control::KPIECE1(si), propagators_(std::move(propagators)), interchangeable_worlds_(interchangeable_worlds)
+  : ompl::control::KPIECE1(si)
+  , propagators_(BatchPropagation::worldsOf(si, std::move(propagators), "BatchKPIECE1"))
+  , interchangeable_worlds_(interchangeable_worlds)
 {
-  if (propagators_.empty())
-    propagators_.push_back(si);
-  if (propagators_.front() != si)
-    throw std::invalid_argument("BatchKPIECE1: the first propagator must be the planner's own space information");
 }
 
 void BatchKPIECE1::setup()
@@ -29,7 +27,7 @@ void BatchKPIECE1::setup()
 
 ompl::base::PlannerStatus BatchKPIECE1::solve(const ompl::base::PlannerTerminationCondition& ptc)
 {
-  if (propagators_.size() == 1)
+  if (propagators_.size() == 1 && propagators_.front().get() == siC_)
     return ompl::control::KPIECE1::solve(ptc);
   return solveInBatches(ptc);
 }

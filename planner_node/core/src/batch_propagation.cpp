@@ -5,6 +5,7 @@
 #include <mutex>
 #include <numeric>
 #include <stdexcept>
+#include <string>
 #include <thread>
 #include <utility>
 
@@ -113,6 +114,21 @@ BatchPropagation::BatchPropagation(const std::vector<ompl::control::SpaceInforma
 }
 
 BatchPropagation::~BatchPropagation() = default;
+
+std::vector<ompl::control::SpaceInformationPtr>
+BatchPropagation::worldsOf(const ompl::control::SpaceInformationPtr& si,
+                           std::vector<ompl::control::SpaceInformationPtr> propagators, const std::string& planner)
+{
+  if (propagators.empty())
+    propagators.push_back(si);
+  for (const auto& propagator : propagators)
+    if (!propagator || propagator->getStateDimension() != si->getStateDimension() ||
+        propagator->getControlSpace()->getDimension() != si->getControlSpace()->getDimension())
+      throw std::invalid_argument(planner + ": a propagator over another world (states of " +
+                                  std::to_string(propagator ? propagator->getStateDimension() : 0) +
+                                  " values, the planner's of " + std::to_string(si->getStateDimension()) + ")");
+  return propagators;
+}
 
 size_t BatchPropagation::batchSize(size_t tree_states) const
 {

@@ -16,13 +16,9 @@ BatchRRT::BatchRRT(const ompl::control::SpaceInformationPtr& si,
                    std::vector<ompl::control::SpaceInformationPtr> propagators, bool interchangeable_worlds)
   : ompl::base::Planner(si, "RRT")
   , siC_(si.get())
-  , propagators_(std::move(propagators))
+  , propagators_(BatchPropagation::worldsOf(si, std::move(propagators), "BatchRRT"))
   , interchangeable_worlds_(interchangeable_worlds)
 {
-  if (propagators_.empty())
-    propagators_.push_back(si);
-  if (propagators_.front() != si)
-    throw std::invalid_argument("BatchRRT: the first propagator must be the planner's own space information");
   specs_.approximateSolutions = true;
   declareParam<double>("goal_bias", this, &BatchRRT::setGoalBias, &BatchRRT::getGoalBias, "0.:.05:1.");
   declareParam<bool>("intermediate_states", this, &BatchRRT::setIntermediateStates, &BatchRRT::getIntermediateStates,

@@ -183,11 +183,11 @@ PlanResult MotionPlanner::plan(const PlanRequest& request)
     // instances: instance i plans with seed + i, each problem set up after its seed
     const bool batched = growsOneTree(request.planner, request.parameters.parallel_mode);
     const unsigned int instances = batched ? 1 : threads;
-    std::vector<ompl::control::SpaceInformationPtr> propagators;  // a batch planner's worlds, its own first
-    if (batched)
-      propagators.push_back(setups.front()->spaceInformation());
+    // with more than one thread a batch planner's threads propagate in worlds of their own: its own world's
+    // instantiator then caches kappa as the tree meets situations, not as the threads happen to propagate
+    std::vector<ompl::control::SpaceInformationPtr> propagators;
     std::vector<std::unique_ptr<PlanningSetup>> workers;
-    for (unsigned int w = 1; batched && w < threads; ++w)
+    for (unsigned int w = 0; batched && threads > 1 && w < threads; ++w)
     {
       workers.push_back(std::make_unique<PlanningSetup>(scene_, reasoner_, options, knowledge));
       propagators.push_back(workers.back()->spaceInformation());

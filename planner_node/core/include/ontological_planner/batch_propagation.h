@@ -6,6 +6,7 @@
 #include <atomic>
 #include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace ontological_planner::core
@@ -41,6 +42,14 @@ public:
   static constexpr unsigned int kTreeStatesPerExpansion = 32;  ///< of a batch (chain_2/chain_3 runs: 32 beat 8, 16)
 
   BatchPropagation(const std::vector<ompl::control::SpaceInformationPtr>& propagators, bool interchangeable_worlds);
+
+  /**
+   * \brief A batch planner's worlds: propagators, or si's own world when there is none.
+   * \throws std::invalid_argument for a propagator over another state space than si's (named by planner).
+   */
+  static std::vector<ompl::control::SpaceInformationPtr>
+  worldsOf(const ompl::control::SpaceInformationPtr& si, std::vector<ompl::control::SpaceInformationPtr> propagators,
+           const std::string& planner);
   ~BatchPropagation();
   BatchPropagation(const BatchPropagation&) = delete;
   BatchPropagation& operator=(const BatchPropagation&) = delete;

@@ -25,8 +25,9 @@ namespace ontological_planner::core
 class BatchRRT : public ompl::base::Planner
 {
 public:
-  /** \brief propagators: the SpaceInformation of each world, propagators[0] == si (none: si alone); interchangeable
-   * worlds: a propagation gives the same in any of them (BatchPropagation). */
+  /** \brief propagators: the SpaceInformation of each thread's world (none: si's own world, one thread);
+   * interchangeable worlds: a propagation gives the same in any of them (BatchPropagation).
+   * \throws std::invalid_argument for a propagator over another state space. */
   BatchRRT(const ompl::control::SpaceInformationPtr& si, std::vector<ompl::control::SpaceInformationPtr> propagators,
            bool interchangeable_worlds);
   ~BatchRRT() override;
