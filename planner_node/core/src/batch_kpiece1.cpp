@@ -20,9 +20,7 @@ BatchKPIECE1::BatchKPIECE1(const ompl::control::SpaceInformationPtr& si,
 void BatchKPIECE1::setup()
 {
   ompl::control::KPIECE1::setup();
-  for (const auto& propagator : propagators_)
-    if (!propagator->isSetup())
-      propagator->setup();
+  BatchPropagation::setUp(propagators_);
 }
 
 ompl::base::PlannerStatus BatchKPIECE1::solve(const ompl::base::PlannerTerminationCondition& ptc)

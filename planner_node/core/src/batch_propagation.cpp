@@ -106,10 +106,13 @@ private:
 
 BatchPropagation::BatchPropagation(const std::vector<ompl::control::SpaceInformationPtr>& propagators,
                                    bool interchangeable_worlds)
-  : worlds_(propagators), interchangeable_worlds_(interchangeable_worlds), shares_(propagators.size())
+  : worlds_(propagators)
+  , interchangeable_worlds_(interchangeable_worlds)
+  , job_([this](unsigned int w) { propagateIn(w); })
 {
   if (worlds_.empty())
     throw std::invalid_argument("BatchPropagation: no world to propagate in");
+  shares_.resize(worlds_.size());
   jobs_ = std::make_unique<ParallelJobs>(worlds());
 }
 
@@ -128,6 +131,13 @@ BatchPropagation::worldsOf(const ompl::control::SpaceInformationPtr& si,
                                   std::to_string(propagator ? propagator->getStateDimension() : 0) +
                                   " values, the planner's of " + std::to_string(si->getStateDimension()) + ")");
   return propagators;
+}
+
+void BatchPropagation::setUp(const std::vector<ompl::control::SpaceInformationPtr>& worlds)
+{
+  for (const auto& world : worlds)
+    if (!world->isSetup())
+      world->setup();
 }
 
 size_t BatchPropagation::batchSize(size_t tree_states) const
@@ -152,15 +162,19 @@ void BatchPropagation::run(const std::vector<unsigned int>& steps,
   if (!interchangeable_worlds_)
     share(steps, order_, shares_);
   next_ = 0;
-  jobs_->run([&](unsigned int w) {
-    const auto& world = *worlds_[w];
-    if (!interchangeable_worlds_)
-      for (const size_t i : shares_[w])
-        propagate(i, world);
-    else
-      for (size_t i = next_.fetch_add(1); i < order_.size(); i = next_.fetch_add(1))
-        propagate(order_[i], world);
-  });
+  propagate_ = &propagate;
+  jobs_->run(job_);
+}
+
+void BatchPropagation::propagateIn(unsigned int w)
+{
+  const auto& world = *worlds_[w];
+  if (!interchangeable_worlds_)
+    for (const size_t i : shares_[w])
+      (*propagate_)(i, world);
+  else
+    for (size_t i = next_.fetch_add(1); i < order_.size(); i = next_.fetch_add(1))
+      (*propagate_)(order_[i], world);
 }
 
 void BatchPropagation::longestFirst(const std::vector<unsigned int>& steps, std::vector<size_t>& order)

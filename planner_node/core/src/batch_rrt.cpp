@@ -33,9 +33,7 @@ void BatchRRT::setup()
   if (!nn_)
     nn_.reset(ompl::tools::SelfConfig::getDefaultNearestNeighbors<Motion*>(this));
   nn_->setDistanceFunction([this](const Motion* a, const Motion* b) { return si_->distance(a->state, b->state); });
-  for (const auto& propagator : propagators_)
-    if (!propagator->isSetup())
-      propagator->setup();
+  BatchPropagation::setUp(propagators_);
 }
 
 void BatchRRT::clear()

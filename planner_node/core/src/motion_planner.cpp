@@ -142,7 +142,12 @@ std::optional<std::string> requestProblem(const PlanRequest& request)
   const std::string& mode = request.parameters.parallel_mode;
   const auto& modes = parallelModes();
   if (std::find(modes.begin(), modes.end(), mode) == modes.end())
-    return "parallel_mode must be auto, race or one_tree, got '" + mode + "'";
+  {
+    std::string known;
+    for (size_t i = 0; i < modes.size(); ++i)
+      known += (i == 0 ? "" : i + 1 == modes.size() ? " or " : ", ") + modes[i];
+    return "parallel_mode must be " + known + ", got '" + mode + "'";
+  }
   if (mode == "one_tree" && !canGrowOneTree(request.planner))
     return "parallel_mode one_tree: only KPIECE1 and RRT grow one tree with several threads (" + request.planner +
            " races instances: parallel_mode race or auto)";

@@ -50,6 +50,8 @@ public:
   static std::vector<ompl::control::SpaceInformationPtr>
   worldsOf(const ompl::control::SpaceInformationPtr& si, std::vector<ompl::control::SpaceInformationPtr> propagators,
            const std::string& planner);
+  /** \brief Sets up the worlds not set up yet (a planner's setup()). */
+  static void setUp(const std::vector<ompl::control::SpaceInformationPtr>& worlds);
   ~BatchPropagation();
   BatchPropagation(const BatchPropagation&) = delete;
   BatchPropagation& operator=(const BatchPropagation&) = delete;
@@ -74,12 +76,17 @@ public:
                     std::vector<std::vector<size_t>>& shares);
 
 private:
+  /** Thread w's part of the batch run() propagates. */
+  void propagateIn(unsigned int w);
+
   std::vector<ompl::control::SpaceInformationPtr> worlds_;
   bool interchangeable_worlds_;
-  std::unique_ptr<ParallelJobs> jobs_;
+  const std::function<void(unsigned int)> job_;  ///< propagateIn, made once (ParallelJobs runs it per batch)
   std::vector<size_t> order_;
   std::vector<std::vector<size_t>> shares_;
   std::atomic<size_t> next_{0};  ///< with interchangeable worlds: the next expansion of order_ to propagate
+  const std::function<void(size_t, const ompl::control::SpaceInformation&)>* propagate_{nullptr};  ///< run()'s
+  std::unique_ptr<ParallelJobs> jobs_;  ///< last: its threads stop before what they use goes
 };
 
 }  // namespace ontological_planner::core
