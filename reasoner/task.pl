@@ -318,7 +318,7 @@ cleared(Body, Target, Purpose, Depth, Chain, S0, S, Steps, Cost) :-
     sweep(Footprint, Dx, Dy, Distance, Path),
     Inner is Depth - 1,
     Chain1 = [Body|Chain],
-    in_the_way(S0, Region, [Body], RegionBlockers),
+    region_blockers(S0, Body, Region, RegionBlockers),
     in_the_way(S0, Path, [Body], PathBlockers),
     clear_all(RegionBlockers, Region, clear_region(Body, Element), Inner, Chain1, S0, S1, Steps1, Cost1),
     clear_all(PathBlockers, Path, clear_path(Body, Element), Inner, Chain1, S1, S2, Steps2, Cost2),
@@ -342,6 +342,57 @@ clear_all([B|Bs], Box, Purpose, Depth, Chain, S0, S, Steps, Cost) :-
 
 target_term(goal, goal).
 target_term(box(Box), Box).
+
+%   region_blockers(+S, +Body, +Region, -Blockers): the movable bodies to
+%   move out of Region before the robot can push Body from there: those
+%   overlapping Region (fails when a fixed one does); for a free Body none
+%   while the robot has a push spot in Region. A free body may be pushed
+%   from anywhere, so one reaching into a corner of its region does not stop
+%   a push the robot can make from beside it; the regions of a
+%   constraint-oriented body are valid only when free (rule 4).
+
+region_blockers(S, Body, Region, []) :-
+    object_classification(Body, manipulatable, free),
+    push_spot(S, Body, Region, _),
+    !.
+region_blockers(S, Body, Region, Blockers) :-
+    in_the_way(S, Region, [Body], Blockers).
+
+%!  push_spot(+S, +Body, +Region, -Spot) is semidet.
+%
+%   Where the robot can stand in Region (a manipulation region of Body, as
+%   a world box) to push Body in S: its footprint, aligned with the region
+%   and spot_margin/1 larger, against the face, across it as near the middle
+%   (a straight push) as keeps it clear of every body but Body; fails when
+%   no such place exists.
+
+push_spot(S, Body, box(Cx, Cy, Yaw, Hx, Hy), Spot) :-
+    task_knowledge(Robot, _, _, _),
+    world_body(Robot, _, size(RHx, RHy, _), _, _),
+    spot_margin(Margin),
+    spots_per_side(Spots),
+    SHx is RHx + Margin, SHy is RHy + Margin,
+    Lx is SHx - Hx,
+    Spacing is Hy / Spots,
+    spot_offset(Spots, K),
+    Ly is K * Spacing,
+    box_to_world(pose(Cx, Cy, Yaw), box(Lx, Ly, 0.0, SHx, SHy), Spot),
+    \+ ( world_body(B, Pose0, size(BHx, BHy, _), _, _),
+         B \== Robot, B \== Body,
+         moved_pose(S, B, Pose0, pose(X, Y, BYaw)),
+         boxes_overlap(Spot, box(X, Y, BYaw, BHx, BHy)) ),
+    !.
+
+spot_margin(0.01).              % m between a push spot's robot and the bodies beside it
+spots_per_side(10).             % places across a face on either side of its middle
+
+%   spot_offset(+Spots, -K): 0, 1, -1, 2, -2, ... Spots, -Spots.
+spot_offset(_, 0).
+spot_offset(Spots, K) :-
+    between(1, Spots, I),
+    (   K = I
+    ;   K is -I
+    ).
 
 %   in_the_way(+S, +Box, +Except, -Blockers): the movable bodies (the robot
 %   and Except aside) overlapping Box in S; fails when a fixed one does.

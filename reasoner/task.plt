@@ -159,7 +159,61 @@ test(two_occupiers_are_both_freed, Bodies == [crate, trolley]) :-
 
 :- end_tests(clearing_plan).
 
+% scenes/chain_3: the car on the goal, cart_1 in front of it, crate_1 in cart_1's region, crate_2 in crate_1's
+
+:- begin_tests(clearing_plan_chain_3, [cleanup(load_fixture)]).
+
+test(a_free_body_is_pushed_from_beside_a_body_in_a_corner_of_its_region,
+     Steps == [push(crate_2, crate_2_ny), push(crate_1, crate_1_nx), push(crate_2, crate_2_ny),
+               push(cart_1, cart_1_front), push(car, car_front)]) :-
+    % chain_3 with crate_2 nudged 1 cm towards cart_1: its region crate_2_ny now reaches 1 cm into cart_1,
+    % and the robot still has room to push it from the rest of the region
+    chain_3_world([crate_2-pose(1.56, 1.45, 0.0)]),
+    clearing_plan(Plan, _),
+    maplist(step_summary, Plan, Steps).
+test(chain_3_as_it_starts, Steps == [push(crate_2, crate_2_ny), push(crate_1, crate_1_nx),
+                                     push(cart_1, cart_1_front), push(car, car_front)]) :-
+    chain_3_world([]),
+    clearing_plan(Plan, _),
+    maplist(step_summary, Plan, Steps).
+test(a_push_spot_keeps_clear_of_the_bodies_beside_the_face, [X, Y] =@= [1.49, 1.09]) :-
+    chain_3_world([crate_2-pose(1.56, 1.45, 0.0)]),
+    once(manipulation_region(crate_2, crate_2_ny, _, Region)),
+    task:push_spot(s([], 0.0, 0.0), crate_2, Region, box(X0, Y0, _, _, _)),
+    X is round(X0 * 100) / 100, Y is round(Y0 * 100) / 100.
+test(no_push_spot_where_the_robot_does_not_fit, fail) :-
+    % crate_2 pushed down onto the car: its region crate_2_ny lies in the car
+    chain_3_world([crate_2-pose(1.2, 1.0, 0.0)]),
+    once(manipulation_region(crate_2, crate_2_ny, _, Region)),
+    task:push_spot(s([], 0.0, 0.0), crate_2, Region, _).
+
+:- end_tests(clearing_plan_chain_3).
+
 step_summary(push(Body, Element, _, _, _, _, _, _), push(Body, Element)).
+
+%   chain_3_world(+Moves): the scene scenes/chain_3 with the bodies of Moves at other poses.
+chain_3_world(Moves) :-
+    module_property(task, file(File)),
+    file_directory_name(File, Dir),
+    atomic_list_concat([Dir, '/../owl/manipulation.owl'], TBox),
+    atomic_list_concat([Dir, '/../scenes/chain_3/chain_3.owl'], Scene),
+    load_ontology(TBox),
+    load_scene(Scene),
+    Start = [robot-pose(-2.2, -1.2, 0.0)-size(0.2, 0.2, 0.2)-1.0-false,
+             car-pose(1.2, 0.6, 0.0)-size(0.5, 0.25, 0.2)-2.0-false,
+             crate_1-pose(1.95, 1.35, 0.0)-size(0.15, 0.15, 0.15)-1.0-false,
+             crate_2-pose(1.55, 1.45, 0.0)-size(0.15, 0.15, 0.15)-1.0-false,
+             cart_1-pose(1.95, 0.6, 1.5707963267948966)-size(0.5, 0.25, 0.2)-2.0-false,
+             pillar_1-pose(2.45, 0.6, 0.0)-size(0.15, 0.15, 0.4)-50.0-true,
+             pillar_2-pose(1.95, 1.75, 0.0)-size(0.15, 0.15, 0.4)-50.0-true,
+             wall_north-pose(0.0, 2.1, 0.0)-size(3.2, 0.1, 0.3)-50.0-true,
+             wall_south-pose(0.0, -2.1, 0.0)-size(3.2, 0.1, 0.3)-50.0-true,
+             wall_east-pose(3.1, 0.0, 0.0)-size(0.1, 2.2, 0.3)-50.0-true,
+             wall_west-pose(-3.1, 0.0, 0.0)-size(0.1, 2.2, 0.3)-50.0-true],
+    findall(body(N, Pose, Size, M, A),
+            ( member(N-Pose0-Size-M-A, Start), ( memberchk(N-Pose, Moves) -> true ; Pose = Pose0 ) ),
+            Bodies),
+    replace_world(world(Bodies, goal(1.2, 0.6), physics(0.5, 9.81), bounds(-3.5, -2.5, 3.5, 2.5))).
 
 wagon_chain_world(Moves) :-
     append([crate-pose(1.5, -1.5, 0.0), trolley-pose(0.0, 0.0, 0.0), shelf-pose(0.0, -1.2, 0.0),

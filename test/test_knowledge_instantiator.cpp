@@ -119,3 +119,51 @@ TEST(Baseline, NoKnowledgeIsComputed)
   EXPECT_EQ(setup.instantiator(), nullptr);
   EXPECT_EQ(setup.propagator().knowledgeOf(setup.initialState().get()), nullptr);
 }
+
+namespace
+{
+/** chain_3 at its start, with crate_2 at (x, y, yaw). */
+std::vector<Pose2D> chain3WithCrate2At(PlanningSetup& setup, double x, double y, double yaw)
+{
+  std::vector<Pose2D> poses;
+  setup.physics().poses(setup.initialState()->as<ompl::base::RealVectorStateSpace::StateType>()->values, poses);
+  poses[bodyIndex(setup.scene(), "crate_2")] = {x, y, yaw};
+  return poses;
+}
+}  // namespace
+
+TEST(KnowledgeInstantiator, ASituationWithoutAPlanAtItsFirstPosesIsPlannedAgainWhereABodyHasMoved)
+{
+  const Scene scene = loadScene(kSource + "/scenes/chain_3/scene.yaml");
+  PlanningOptions options;
+  PlanningSetup setup(scene, reasoner(), options);
+  KnowledgeInstantiator k(reasoner(), scene, setup.knowledge(), KnowledgeInstantiator::Mode::Cached);
+  // crate_2 turned by a bump reaches into cart_1's front region: no face of it can be pushed clear from there
+  const auto turned = chain3WithCrate2At(setup, 1.5588, 1.45, 0.7672);
+  const auto turned_a_little_more = chain3WithCrate2At(setup, 1.5588, 1.45, 0.7772);
+  const auto nudged = chain3WithCrate2At(setup, 1.56, 1.45, 0.0);  // straight again, 1 cm towards cart_1
+  ASSERT_EQ(k.situation(turned), k.situation(nudged));
+  EXPECT_TRUE(k.instantiate(turned)->clearing_plan.empty());
+  EXPECT_TRUE(k.instantiate(turned_a_little_more)->clearing_plan.empty());
+  EXPECT_EQ(k.statistics().reasoner_queries, 1u) << "poses as near as these are not planned again";
+  EXPECT_EQ(k.instantiate(nudged)->clearing_plan.size(), 5u);
+  EXPECT_EQ(k.statistics().reasoner_queries, 2u);
+  EXPECT_EQ(k.instantiate(turned)->clearing_plan.size(), 5u) << "the plan found holds for the situation";
+  EXPECT_EQ(k.statistics().reasoner_queries, 2u);
+}
+
+TEST(KnowledgeInstantiator, ASituationIsPlannedAgainABoundedNumberOfTimes)
+{
+  const Scene scene = loadScene(kSource + "/scenes/chain_3/scene.yaml");
+  PlanningOptions options;
+  PlanningSetup setup(scene, reasoner(), options);
+  KnowledgeInstantiator k(reasoner(), scene, setup.knowledge(), KnowledgeInstantiator::Mode::Cached);
+  const std::string situation = k.situation(chain3WithCrate2At(setup, 1.56, 1.45, 0.3));
+  for (int i = 0; i < 8; ++i)  // each turned or moved far from the others, none planned
+  {
+    const auto poses = chain3WithCrate2At(setup, 1.56, 1.45 + 0.07 * (i / 4), 0.3 + 0.25 * (i % 4));
+    ASSERT_EQ(k.situation(poses), situation);
+    ASSERT_TRUE(k.instantiate(poses)->clearing_plan.empty());
+  }
+  EXPECT_EQ(k.statistics().reasoner_queries, 1 + KnowledgeInstantiator::kReplansPerSituation);
+}

@@ -72,22 +72,56 @@ std::shared_ptr<const InstantiatedKnowledge> KnowledgeInstantiator::instantiate(
   ++statistics_.instantiations;
   const std::string key = situation(poses, held);
   const auto hit = cache_.find(key);
+  bool plan_missing = false;
   if (hit != cache_.end() && mode_ == Mode::Cached)
   {
     ++statistics_.cache_hits;
-    return hit->second;
+    CachedSituation& cached = hit->second;
+    if (replanAt(cached, poses))
+    {
+      auto answer = askReasoner(poses, held, plan_missing);
+      if (plan_missing)
+        cached.unplanned_at.push_back(poses);
+      else
+      {
+        cached.kappa = std::move(answer);
+        cached.unplanned_at.clear();
+      }
+    }
+    return cached.kappa;
   }
-  auto answer = askReasoner(poses, held);
+  auto answer = askReasoner(poses, held, plan_missing);
   if (hit != cache_.end())
   {
     ++statistics_.cache_hits;
-    if (hit->second->region_valid != answer->region_valid || hit->second->goal_occupants != answer->goal_occupants ||
-        hit->second->effective_class != answer->effective_class || hit->second->grasp_valid != answer->grasp_valid)
+    const InstantiatedKnowledge& cached = *hit->second.kappa;
+    if (cached.region_valid != answer->region_valid || cached.goal_occupants != answer->goal_occupants ||
+        cached.effective_class != answer->effective_class || cached.grasp_valid != answer->grasp_valid)
       ++statistics_.mismatches;
     return answer;
   }
-  cache_.emplace(key, answer);
+  CachedSituation& cached = cache_[key];
+  cached.kappa = answer;
+  if (plan_missing)
+    cached.unplanned_at.push_back(poses);
   return answer;
+}
+
+bool KnowledgeInstantiator::replanAt(const CachedSituation& cached, const std::vector<Pose2D>& poses) const
+{
+  if (cached.unplanned_at.empty() || cached.unplanned_at.size() > kReplansPerSituation)
+    return false;
+  for (const auto& asked : cached.unplanned_at)
+  {
+    bool moved = false;
+    for (size_t b = 0; b < poses.size() && !moved; ++b)
+      moved = b != knowledge_.robot &&
+              (std::hypot(poses[b].x - asked[b].x, poses[b].y - asked[b].y) > kReplanShift ||
+               std::abs(std::remainder(poses[b].yaw - asked[b].yaw, 2.0 * M_PI)) > kReplanTurn);
+    if (!moved)
+      return false;
+  }
+  return true;
 }
 
 std::vector<PlannedPush> KnowledgeInstantiator::plannedPushes(const std::vector<ClearingStep>& steps) const
@@ -133,8 +167,9 @@ std::optional<size_t> KnowledgeInstantiator::bodyToCarry(const InstantiatedKnowl
 }
 
 std::shared_ptr<InstantiatedKnowledge> KnowledgeInstantiator::askReasoner(const std::vector<Pose2D>& poses,
-                                                                         std::optional<size_t> held)
+                                                                         std::optional<size_t> held, bool& plan_missing)
 {
+  plan_missing = false;
   ++statistics_.reasoner_queries;
   std::unique_lock<std::mutex> lock;
   if (reasoner_lock_)
@@ -167,7 +202,11 @@ std::shared_ptr<InstantiatedKnowledge> KnowledgeInstantiator::askReasoner(const 
       if (scene_.bodies[b].name == name)
         kappa->goal_occupants.push_back(b);
   if (!kappa->goal_occupants.empty())
-    kappa->clearing_plan = plannedPushes(reasoner_.clearingPlan());
+  {
+    const auto steps = reasoner_.clearingPlan();
+    plan_missing = steps.empty();
+    kappa->clearing_plan = plannedPushes(steps);
+  }
   if (!knowledge_.canPick())
     return kappa;
   kappa->grasp_valid.assign(knowledge_.grasp_regions.size(), false);

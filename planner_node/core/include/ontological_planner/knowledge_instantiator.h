@@ -23,6 +23,13 @@ namespace ontological_planner::core
  * every time, as Algorithm 1 does, and its answer is returned; where the cache holds an answer for the
  * same situation, a disagreement is counted (Statistics::mismatches). Not thread-safe: one instantiator
  * per planning thread.
+ *
+ * The clearing plan is the one answer that depends on the poses beyond the situation (the reasoner plans from
+ * them): a situation whose poses gave none while a body occupies the goal is asked again when met with a body
+ * moved or turned by more than kReplanShift or kReplanTurn from every pose it was asked at, up to
+ * kReplansPerSituation times; the first plan found holds for the situation from then on. A crate a push
+ * nudged into a corner of a region can leave one situation without a plan at its first poses and with one at
+ * the next.
  */
 class KnowledgeInstantiator
 {
@@ -57,8 +64,24 @@ public:
 
   const Statistics& statistics() const { return statistics_; }
 
+  static constexpr double kReplanShift = 0.05;  ///< m a body must have moved for a situation to be planned again
+  static constexpr double kReplanTurn = 0.2;    ///< rad a body must have turned for the same
+  static constexpr size_t kReplansPerSituation = 4;
+
 private:
-  std::shared_ptr<InstantiatedKnowledge> askReasoner(const std::vector<Pose2D>& poses, std::optional<size_t> held);
+  /** What the cache holds for a situation. */
+  struct CachedSituation
+  {
+    std::shared_ptr<const InstantiatedKnowledge> kappa;
+    /// the poses the reasoner found no clearing plan at while a body occupied the goal (empty once it found one)
+    std::vector<std::vector<Pose2D>> unplanned_at;
+  };
+
+  /** kappa of poses from the reasoner; plan_missing says that a body occupies the goal and no plan clears it. */
+  std::shared_ptr<InstantiatedKnowledge> askReasoner(const std::vector<Pose2D>& poses, std::optional<size_t> held,
+                                                     bool& plan_missing);
+  /** True when the situation's plan is to be asked again at poses (see the class comment). */
+  bool replanAt(const CachedSituation& cached, const std::vector<Pose2D>& poses) const;
   /** The body whose place regions kappa holds: the held one, the goal's object, or a pickable goal occupant. */
   std::optional<size_t> bodyToCarry(const InstantiatedKnowledge& kappa, std::optional<size_t> held) const;
   /** The clearing plan's steps on K's regions, each with what the later ones cost (empty for one step). */
@@ -72,7 +95,7 @@ private:
   std::vector<PlanarBox> body_boxes_local_;  ///< bounding box of each body in its own frame
   mutable std::vector<Pose2D> box_poses_;    ///< the pose each of world_boxes_ was computed for
   mutable std::vector<PlanarBox> world_boxes_;  ///< each body's box at box_poses_: bodies at rest keep theirs
-  std::unordered_map<std::string, std::shared_ptr<const InstantiatedKnowledge>> cache_;
+  std::unordered_map<std::string, CachedSituation> cache_;
   Statistics statistics_;
 };
 
