@@ -79,12 +79,15 @@ std::shared_ptr<const InstantiatedKnowledge> KnowledgeInstantiator::instantiate(
     CachedSituation& cached = hit->second;
     if (replanAt(cached, poses))
     {
-      auto answer = askReasoner(poses, held, plan_missing);
+      const auto answer = askReasoner(poses, held, plan_missing);
       if (plan_missing)
         cached.unplanned_at.push_back(poses);
       else
       {
-        cached.kappa = std::move(answer);
+        // the plan, and nothing else: the rest of kappa stays that of the situation's first poses
+        auto planned = std::make_shared<InstantiatedKnowledge>(*cached.kappa);
+        planned->clearing_plan = answer->clearing_plan;
+        cached.kappa = std::move(planned);
         cached.unplanned_at.clear();
       }
     }

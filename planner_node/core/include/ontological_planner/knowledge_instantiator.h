@@ -27,9 +27,9 @@ namespace ontological_planner::core
  * The clearing plan is the one answer that depends on the poses beyond the situation (the reasoner plans from
  * them): a situation whose poses gave none while a body occupies the goal is asked again when met with a body
  * moved or turned by more than kReplanShift or kReplanTurn from every pose it was asked at, up to
- * kReplansPerSituation times; the first plan found holds for the situation from then on. A crate a push
- * nudged into a corner of a region can leave one situation without a plan at its first poses and with one at
- * the next.
+ * kReplansPerSituation times; the first plan found holds for the situation from then on (the rest of its
+ * kappa stays that of its first poses). A crate a push nudged into a corner of a region can leave one situation
+ * without a plan at its first poses and with one at the next.
  */
 class KnowledgeInstantiator
 {
