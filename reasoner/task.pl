@@ -377,10 +377,7 @@ push_spot(S, Body, box(Cx, Cy, Yaw, Hx, Hy), Spot) :-
     spot_offset(Spots, K),
     Ly is K * Spacing,
     box_to_world(pose(Cx, Cy, Yaw), box(Lx, Ly, 0.0, SHx, SHy), Spot),
-    \+ ( world_body(B, Pose0, size(BHx, BHy, _), _, _),
-         B \== Robot, B \== Body,
-         moved_pose(S, B, Pose0, pose(X, Y, BYaw)),
-         boxes_overlap(Spot, box(X, Y, BYaw, BHx, BHy)) ),
+    in_the_way(S, Spot, [Body], []),
     !.
 
 spot_margin(0.01).              % m between a push spot's robot and the bodies beside it

@@ -75,9 +75,10 @@ std::shared_ptr<const InstantiatedKnowledge> KnowledgeInstantiator::instantiate(
   bool plan_missing = false;
   if (hit != cache_.end() && mode_ == Mode::Cached)
   {
-    ++statistics_.cache_hits;
     CachedSituation& cached = hit->second;
-    if (replanAt(cached, poses))
+    if (!replanAt(cached, poses))
+      ++statistics_.cache_hits;
+    else
     {
       const auto answer = askReasoner(poses, held, plan_missing);
       if (plan_missing)
