@@ -70,7 +70,7 @@ add_library(op_core
   planner_node/core/src/ode_random.cpp
   planner_node/core/src/world_state_space.cpp
   planner_node/core/src/knowledge_propagator.cpp
-  planner_node/core/src/batch_propagation.cpp
+  planner_node/core/src/expansion_pipeline.cpp
   planner_node/core/src/batch_kpiece1.cpp
   planner_node/core/src/batch_rrt.cpp
   planner_node/core/src/state_guided_sst.cpp
@@ -155,6 +155,7 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_scene PRIVATE SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
   foreach(core_test test_physics test_knowledge_rules test_knowledge_instantiator test_motion_planner test_batch_rrt test_batch_kpiece1
+                    test_expansion_pipeline
                     test_state_guided_sst
                     test_guidance test_carrying
                     test_push_guidance)

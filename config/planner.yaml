@@ -14,6 +14,6 @@
 #                      propagate at once, same seed and threads, same tree; race: instances with seeds seed,
 #                      seed + 1, ... race, the first exact, re-simulated solution wins and the response names its
 #                      seed (threads=1 with that seed gives the same answer again); auto (the default): one_tree
-#                      for RRT, race for the others
+#                      for KPIECE1 and RRT, race for the others
 #   ompl_parameters    OMPL parameters of the planner by name, e.g. {range: "0.5"} (a request may add more)
 {}

@@ -245,7 +245,8 @@ TEST(ParallelMode, UnknownModesAndOneTreeForARacingPlannerAreRefused)
     EXPECT_TRUE(planner.plan(race).success) << name;
   }
   EXPECT_TRUE(growsOneTree("RRT", "auto"));
-  EXPECT_FALSE(growsOneTree("KPIECE1", "auto"));
+  EXPECT_TRUE(growsOneTree("KPIECE1", "auto"));
+  EXPECT_FALSE(growsOneTree("PDST", "auto"));
   EXPECT_TRUE(growsOneTree("KPIECE1", "one_tree"));
   EXPECT_FALSE(growsOneTree("RRT", "race"));
 }

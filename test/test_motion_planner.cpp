@@ -244,8 +244,9 @@ TEST(MotionPlanner, RacingInstancesAnswerWithTheWinnersSeed)
   const Scene clutter = loadScene(kSource + "/scenes/clutter_8/scene.yaml");
   MotionPlanner planner(clutter, reasoner());
   PlanRequest request;
-  request.planner = "KPIECE1";  // RRT grows one tree with all threads (test_batch_rrt)
+  request.planner = "KPIECE1";
   request.parameters.threads = 2;
+  request.parameters.parallel_mode = "race";  // auto grows one tree (test_batch_kpiece1)
   for (const unsigned int seed : {1u, 2u, 3u, 4u, 5u, 6u})
   {
     request.seed = seed;
@@ -274,6 +275,7 @@ TEST(MotionPlanner, ARacingAnswerIsTheRunOfOneInstanceWithItsSeed)
         request.use_knowledge = knowledge;
         request.seed = seed;
         request.parameters.threads = 2;
+        request.parameters.parallel_mode = "race";
         const auto raced = planner.plan(request);
         ASSERT_TRUE(raced.success) << name << " seed " << seed << ": " << raced.message;
         request.parameters.threads = 1;

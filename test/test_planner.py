@@ -167,7 +167,7 @@ class PlannerNode(unittest.TestCase):
 
     def test_racing_instances_answer_with_the_winners_seed(self):
         for seed in (1, 2, 3):
-            response = self.request("KPIECE1", seed, parameters=["threads=2"])
+            response = self.request("KPIECE1", seed, parameters=["threads=2", "parallel_mode=race"])
             self.assertTrue(response.success, response.message)
             self.check_solution(response)
             self.assertIn(response.seed, (seed, seed + 1))
@@ -214,10 +214,13 @@ class PlannerNode(unittest.TestCase):
         self.assertIn("parameter /planner/parallel_mode: a string expected", refused.message)
         rospy.set_param("/planner/parallel_mode", "one_tree")
         try:
-            from_the_node = self.request("KPIECE1", 3, parameters=["threads=2"])
+            from_the_node = self.request("PDST", 3, parameters=["threads=2"])
         finally:
             rospy.delete_param("/planner/parallel_mode")
-        self.assertEqual(from_the_node.tree_states, response.tree_states)
+        self.assertFalse(from_the_node.success)
+        self.assertIn("only KPIECE1 and RRT grow one tree", from_the_node.message)
+        # auto (the default) grows KPIECE1's one tree too
+        self.assertEqual(self.request("KPIECE1", 3, parameters=["threads=2"]).tree_states, response.tree_states)
 
     def test_tree_only_when_asked(self):
         self.assertEqual(len(self.request("KPIECE1", 1).tree_edges), 0)

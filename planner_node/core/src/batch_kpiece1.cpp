@@ -1,7 +1,7 @@
 #include "ontological_planner/batch_kpiece1.h"
 
-#include "ontological_planner/batch_propagation.h"
 #include "ontological_planner/control_tree.h"
+#include "ontological_planner/expansion_pipeline.h"
 
 #include <functional>
 #include <stdexcept>
@@ -12,7 +12,7 @@ namespace ontological_planner::core
 BatchKPIECE1::BatchKPIECE1(const ompl::control::SpaceInformationPtr& si,
                            std::vector<ompl::control::SpaceInformationPtr> propagators, bool interchangeable_worlds)
   : ompl::control::KPIECE1(si)
-  , propagators_(BatchPropagation::worldsOf(si, std::move(propagators), "BatchKPIECE1"))
+  , propagators_(ExpansionPipeline::worldsOf(si, std::move(propagators), "BatchKPIECE1"))
   , interchangeable_worlds_(interchangeable_worlds)
 {
 }
@@ -20,14 +20,14 @@ BatchKPIECE1::BatchKPIECE1(const ompl::control::SpaceInformationPtr& si,
 void BatchKPIECE1::setup()
 {
   ompl::control::KPIECE1::setup();
-  BatchPropagation::setUp(propagators_);
+  ExpansionPipeline::setUp(propagators_);
 }
 
 ompl::base::PlannerStatus BatchKPIECE1::solve(const ompl::base::PlannerTerminationCondition& ptc)
 {
   if (propagators_.size() == 1 && propagators_.front().get() == siC_)
     return ompl::control::KPIECE1::solve(ptc);
-  return solveInBatches(ptc);
+  return solveInPipeline(ptc);
 }
 
 void BatchKPIECE1::draw(Expansion& e, CloseSamples& close_samples)
@@ -44,14 +44,24 @@ void BatchKPIECE1::draw(Expansion& e, CloseSamples& close_samples)
     selectMotion(e.from, e.cell);
   if (!e.from)
     throw std::logic_error("BatchKPIECE1: the grid's most important cell holds no motion");
-  tree_.grid.update(e.cell);  // one more selection: the next draw of the batch sees the cell less important
+  tree_.grid.update(e.cell);  // one more selection: the next draw sees the cell less important
   controlSampler_->sampleNext(e.control, e.from->control, e.from->state);
   e.steps = controlSampler_->sampleStepCount(siC_->getMinControlDuration(), siC_->getMaxControlDuration());
 }
 
 bool BatchKPIECE1::add(const Expansion& e, ompl::base::Goal& goal, CloseSamples& close_samples, Progress& progress)
 {
-  tree_.iteration = e.iteration;  // a cell the expansion creates scores by the iteration it was drawn in
+  // a cell the expansion creates scores by the iteration it was drawn in; the next draw follows the last drawn
+  const unsigned int drawn = tree_.iteration;
+  tree_.iteration = e.iteration;
+  const bool solved = addDrawn(e, goal, close_samples, progress);
+  tree_.iteration = drawn;
+  return solved;
+}
+
+bool BatchKPIECE1::addDrawn(const Expansion& e, ompl::base::Goal& goal, CloseSamples& close_samples,
+                            Progress& progress)
+{
   const unsigned int steps = e.valid_steps;
   if (steps < siC_->getMinControlDuration())
   {
@@ -104,7 +114,7 @@ bool BatchKPIECE1::add(const Expansion& e, ompl::base::Goal& goal, CloseSamples&
   return false;
 }
 
-ompl::base::PlannerStatus BatchKPIECE1::solveInBatches(const ompl::base::PlannerTerminationCondition& ptc)
+ompl::base::PlannerStatus BatchKPIECE1::solveInPipeline(const ompl::base::PlannerTerminationCondition& ptc)
 {
   checkValidity();
   ompl::base::Goal* goal = pdef_->getGoal().get();
@@ -125,38 +135,32 @@ ompl::base::PlannerStatus BatchKPIECE1::solveInBatches(const ompl::base::Planner
 
   const unsigned int most_steps = siC_->getMaxControlDuration() + 1;
   coords_.assign(most_steps, Grid::Coord(projectionEvaluator_->getDimension()));
-  BatchPropagation batches(propagators_, interchangeable_worlds_);
-  std::vector<Expansion> batch(batches.largestBatch());
-  for (auto& e : batch)
+  const ExpansionPipeline pipeline(propagators_, interchangeable_worlds_);
+  std::vector<Expansion> slots(pipeline.slots());
+  for (auto& e : slots)
   {
     e.control = siC_->allocControl();
     e.states.resize(most_steps);
     for (auto& state : e.states)
       state = si_->allocState();
   }
-  std::vector<unsigned int> steps;
-  const std::function<void(size_t, const ompl::control::SpaceInformation&)> propagate =
-      [&](size_t i, const ompl::control::SpaceInformation& world) {
-        Expansion& e = batch[i];
-        e.valid_steps = world.propagateWhileValid(e.from->state, e.control, static_cast<int>(e.steps), e.states, false);
-      };
   CloseSamples close_samples(nCloseSamples_);
   Progress progress;
-  while (!ptc && !progress.solution)
-  {
-    const size_t size = batches.batchSize(tree_.size);
-    steps.resize(size);
-    for (size_t i = 0; i < size; ++i)
-    {
-      draw(batch[i], close_samples);
-      steps[i] = batch[i].steps;
-    }
-    batches.run(steps, propagate);
-    for (size_t i = 0; i < size; ++i)
-      if (add(batch[i], *goal, close_samples, progress))
-        break;
-  }
-  for (auto& e : batch)
+  ExpansionPipeline::Steps steps;
+  steps.window = [&] { return pipeline.window(tree_.size); };
+  steps.draw = [&](size_t i) {
+    if (ptc)
+      return false;
+    draw(slots[i], close_samples);
+    return true;
+  };
+  steps.propagate = [&](size_t i, const ompl::control::SpaceInformation& world) {
+    Expansion& e = slots[i];
+    e.valid_steps = world.propagateWhileValid(e.from->state, e.control, static_cast<int>(e.steps), e.states, false);
+  };
+  steps.add = [&](size_t i) { return add(slots[i], *goal, close_samples, progress); };
+  pipeline.run(steps);
+  for (auto& e : slots)
   {
     siC_->freeControl(e.control);
     for (auto* state : e.states)

@@ -1,7 +1,7 @@
 #include "ontological_planner/batch_rrt.h"
 
-#include "ontological_planner/batch_propagation.h"
 #include "ontological_planner/control_tree.h"
+#include "ontological_planner/expansion_pipeline.h"
 
 #include <ompl/tools/config/SelfConfig.h>
 
@@ -16,7 +16,7 @@ BatchRRT::BatchRRT(const ompl::control::SpaceInformationPtr& si,
                    std::vector<ompl::control::SpaceInformationPtr> propagators, bool interchangeable_worlds)
   : ompl::base::Planner(si, "RRT")
   , siC_(si.get())
-  , propagators_(BatchPropagation::worldsOf(si, std::move(propagators), "BatchRRT"))
+  , propagators_(ExpansionPipeline::worldsOf(si, std::move(propagators), "BatchRRT"))
   , interchangeable_worlds_(interchangeable_worlds)
 {
   specs_.approximateSolutions = true;
@@ -33,7 +33,7 @@ void BatchRRT::setup()
   if (!nn_)
     nn_.reset(ompl::tools::SelfConfig::getDefaultNearestNeighbors<Motion*>(this));
   nn_->setDistanceFunction([this](const Motion* a, const Motion* b) { return si_->distance(a->state, b->state); });
-  BatchPropagation::setUp(propagators_);
+  ExpansionPipeline::setUp(propagators_);
 }
 
 void BatchRRT::clear()
@@ -151,38 +151,32 @@ ompl::base::PlannerStatus BatchRRT::solve(const ompl::base::PlannerTerminationCo
   if (!control_sampler_)
     control_sampler_ = siC_->allocControlSampler();
 
-  BatchPropagation batches(propagators_, interchangeable_worlds_);
-  std::vector<Expansion> batch(batches.largestBatch());
-  for (auto& e : batch)
+  const ExpansionPipeline pipeline(propagators_, interchangeable_worlds_);
+  std::vector<Expansion> slots(pipeline.slots());
+  for (auto& e : slots)
     e.control = siC_->allocControl();
-  std::vector<unsigned int> steps;
-  const std::function<void(size_t, const ompl::control::SpaceInformation&)> propagateOne =
-      [&](size_t i, const ompl::control::SpaceInformation& world) { propagate(batch[i], world); };
   ompl::base::State* target = si_->allocState();
   Motion* solution = nullptr;
   Motion* closest = nullptr;
   double closest_distance = std::numeric_limits<double>::infinity();
-  while (!ptc && !solution)
+  ExpansionPipeline::Steps steps;
+  steps.window = [&] { return pipeline.window(nn_->size()); };
+  steps.draw = [&](size_t i) {
+    if (ptc)
+      return false;
+    draw(slots[i], target, goal_s);
+    return true;
+  };
+  steps.propagate = [&](size_t i, const ompl::control::SpaceInformation& world) { propagate(slots[i], world); };
+  steps.add = [&](size_t i) { return add(slots[i], *goal, solution, closest, closest_distance); };
+  pipeline.run(steps);
+  for (auto& e : slots)  // expansions after the solution
   {
-    const size_t size = batches.batchSize(nn_->size());
-    steps.resize(size);
-    for (size_t i = 0; i < size; ++i)
-    {
-      draw(batch[i], target, goal_s);
-      steps[i] = batch[i].steps;
-    }
-    batches.run(steps, propagateOne);
-    for (size_t i = 0; i < size; ++i)
-      if (add(batch[i], *goal, solution, closest, closest_distance))
-        break;
-    for (auto& e : batch)  // expansions after the solution
-    {
-      for (auto* state : e.states)
-        si_->freeState(state);
-      e.states.clear();
-    }
+    for (auto* state : e.states)
+      si_->freeState(state);
+    e.states.clear();
   }
-  for (auto& e : batch)
+  for (auto& e : slots)
     siC_->freeControl(e.control);
   si_->freeState(target);
 

@@ -6,8 +6,13 @@
 namespace ontological_planner::core
 {
 KnowledgeInstantiator::KnowledgeInstantiator(Reasoner& reasoner, const Scene& scene, const AbstractKnowledge& knowledge,
-                                             Mode mode, std::mutex* reasoner_lock)
-  : reasoner_(reasoner), scene_(scene), knowledge_(knowledge), mode_(mode), reasoner_lock_(reasoner_lock)
+                                             Mode mode, std::mutex* reasoner_lock, bool clearing_plans)
+  : reasoner_(reasoner)
+  , scene_(scene)
+  , knowledge_(knowledge)
+  , mode_(mode)
+  , reasoner_lock_(reasoner_lock)
+  , clearing_plans_(clearing_plans)
 {
   for (const auto& body : scene.bodies)
     body_boxes_local_.push_back(body.footprint());
@@ -205,7 +210,7 @@ std::shared_ptr<InstantiatedKnowledge> KnowledgeInstantiator::askReasoner(const 
     for (size_t b = 0; b < scene_.bodies.size(); ++b)
       if (scene_.bodies[b].name == name)
         kappa->goal_occupants.push_back(b);
-  if (!kappa->goal_occupants.empty())
+  if (clearing_plans_ && !kappa->goal_occupants.empty())
   {
     const auto steps = reasoner_.clearingPlan();
     plan_missing = steps.empty();

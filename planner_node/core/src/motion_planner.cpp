@@ -81,7 +81,7 @@ bool canGrowOneTree(const std::string& planner) { return planner == "KPIECE1" ||
 
 bool growsOneTree(const std::string& planner, const std::string& parallel_mode)
 {
-  return parallel_mode == "one_tree" || (parallel_mode == "auto" && planner == "RRT");
+  return parallel_mode == "one_tree" || (parallel_mode == "auto" && canGrowOneTree(planner));
 }
 
 ompl::base::PlannerPtr createPlanner(const std::string& name, const ompl::control::SpaceInformationPtr& si,
@@ -192,9 +192,11 @@ PlanResult MotionPlanner::plan(const PlanRequest& request)
     // instantiator then caches kappa as the tree meets situations, not as the threads happen to propagate
     std::vector<ompl::control::SpaceInformationPtr> propagators;
     std::vector<std::unique_ptr<PlanningSetup>> workers;
+    PlanningOptions propagation_options = options;
+    propagation_options.propagation_only = true;
     for (unsigned int w = 0; batched && threads > 1 && w < threads; ++w)
     {
-      workers.push_back(std::make_unique<PlanningSetup>(scene_, reasoner_, options, knowledge));
+      workers.push_back(std::make_unique<PlanningSetup>(scene_, reasoner_, propagation_options, knowledge));
       propagators.push_back(workers.back()->spaceInformation());
     }
     std::vector<PlanRequest> requests(instances, request);

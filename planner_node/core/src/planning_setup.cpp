@@ -24,7 +24,7 @@ PlanningSetup::PlanningSetup(const Scene& scene, Reasoner& reasoner, const Plann
   if (options.use_knowledge)
   {
     instantiator_ = std::make_unique<KnowledgeInstantiator>(reasoner, scene, knowledge_, options.knowledge_mode,
-                                                            options.reasoner_lock);
+                                                            options.reasoner_lock, !options.propagation_only);
     std::vector<Pose2D> poses;
     physics_->poses(physics_->initialState().data(), poses);
     const auto kappa = instantiator_->instantiate(poses);

@@ -11,22 +11,23 @@ namespace ontological_planner::core
 {
 /**
  * \brief The planner behind "KPIECE1": OMPL's control KPIECE1 whose expansions are propagated several at a time,
- * spread over its propagators' physics worlds (one per thread of PlannerParameters::threads; BatchPropagation).
+ * spread over its propagators' physics worlds (one per thread of PlannerParameters::threads; ExpansionPipeline).
  *
- * With one propagator it is OMPL's KPIECE1 (its solve()). With n propagators each iteration draws a batch of
- * expansions from the grid as it stands, as OMPL's KPIECE1 draws one (a motion of the most important cell, or
+ * With one propagator it is OMPL's KPIECE1 (its solve()). With n propagators the threads draw expansions one after
+ * the other from the grid as it stands, as OMPL's KPIECE1 draws one (a motion of the most important cell, or
  * with the goal bias one of the motions closest to the goal; a control from its state and a duration), except
- * that a draw's selection lowers its cell's importance before the next draw of the batch; it propagates them at
- * once, and adds them in the order drawn as KPIECE1 adds one (split at cell borders, kept if they reach new or
- * sparse cells, the cell's score raised or lowered), stopping at the first that reaches the goal. The draws and
- * their order do not depend on the threads' timing, nor does what a propagation gives: the same seed and number
- * of propagators give the same tree.
+ * that a draw's selection lowers its cell's importance before the next draw; each propagates its own while the
+ * others draw and add, and the expansions join the grid in the order drawn as KPIECE1 adds one (split at cell
+ * borders, kept if they reach new or sparse cells, the cell's score raised or lowered), the run stopping at the
+ * first that reaches the goal. A draw follows the addition of the expansion a window before it (the pipeline's),
+ * so neither the draws nor what a propagation gives depend on the threads' timing: the same seed and number of
+ * propagators give the same tree.
  */
 class BatchKPIECE1 : public ompl::control::KPIECE1
 {
 public:
   /** \brief propagators: the SpaceInformation of each thread's world (none: si's own world, one thread);
-   * interchangeable worlds: a propagation gives the same in any of them (BatchPropagation).
+   * interchangeable worlds: a propagation gives the same in any of them (ExpansionPipeline).
    * \throws std::invalid_argument for a propagator over another state space. */
   BatchKPIECE1(const ompl::control::SpaceInformationPtr& si,
                std::vector<ompl::control::SpaceInformationPtr> propagators, bool interchangeable_worlds);
@@ -47,7 +48,7 @@ private:
     unsigned int valid_steps{0};             ///< steps propagated before the first invalid state
   };
 
-  /** Where the batch's additions stand: the solution, else the motion closest to the goal. */
+  /** Where the additions stand: the solution, else the motion closest to the goal. */
   struct Progress
   {
     Motion* solution{nullptr};
@@ -55,11 +56,13 @@ private:
     double closest_distance{std::numeric_limits<double>::infinity()};
   };
 
-  ompl::base::PlannerStatus solveInBatches(const ompl::base::PlannerTerminationCondition& ptc);
+  ompl::base::PlannerStatus solveInPipeline(const ompl::base::PlannerTerminationCondition& ptc);
   /** Draws expansion e from the grid as it stands. */
   void draw(Expansion& e, CloseSamples& close_samples);
   /** Adds e's motions to the grid and scores its cell; true when one satisfies the goal. */
   bool add(const Expansion& e, ompl::base::Goal& goal, CloseSamples& close_samples, Progress& progress);
+  /** add() at the iteration e was drawn in. */
+  bool addDrawn(const Expansion& e, ompl::base::Goal& goal, CloseSamples& close_samples, Progress& progress);
 
   std::vector<ompl::control::SpaceInformationPtr> propagators_;
   bool interchangeable_worlds_;

@@ -13,20 +13,21 @@ namespace ontological_planner::core
 {
 /**
  * \brief The planner behind "RRT": OMPL's control RRT whose expansions are propagated several at a time, spread
- * over its propagators' physics worlds (one per thread of PlannerParameters::threads; BatchPropagation).
+ * over its propagators' physics worlds (one per thread of PlannerParameters::threads; ExpansionPipeline).
  *
  * With one propagator it draws and adds one expansion at a time as OMPL's RRT does, and grows the same tree. With
- * n propagators each iteration draws a batch of expansions from the tree as it stands (for each: a target, the
- * nearest tree state, a control from that state and a duration, in that order from the planner's own samplers),
- * propagates them at once, and adds the valid ones in the order drawn, stopping at the first that reaches the
- * goal. The draws and their order do not depend on the threads' timing, nor does what a propagation gives: the
- * same seed and number of propagators give the same tree.
+ * n propagators the threads draw expansions one after the other (for each: a target, the nearest tree state, a
+ * control from that state and a duration, in that order from the planner's own samplers), each propagating its
+ * own while the others draw and add theirs; the valid ones join the tree in the order drawn, the run stopping at
+ * the first that reaches the goal. A draw follows the addition of the expansion a window before it (the
+ * pipeline's), so neither the draws nor what a propagation gives depend on the threads' timing: the same seed and
+ * number of propagators give the same tree.
  */
 class BatchRRT : public ompl::base::Planner
 {
 public:
   /** \brief propagators: the SpaceInformation of each thread's world (none: si's own world, one thread);
-   * interchangeable worlds: a propagation gives the same in any of them (BatchPropagation).
+   * interchangeable worlds: a propagation gives the same in any of them (ExpansionPipeline).
    * \throws std::invalid_argument for a propagator over another state space. */
   BatchRRT(const ompl::control::SpaceInformationPtr& si, std::vector<ompl::control::SpaceInformationPtr> propagators,
            bool interchangeable_worlds);

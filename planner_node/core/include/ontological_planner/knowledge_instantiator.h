@@ -51,9 +51,11 @@ public:
   };
 
   /** reasoner_lock, when given, is held while the reasoner is asked (it holds one world): instantiators of
-   *  planners racing in threads share it, and the reasoner with it. */
+   *  planners racing in threads share it, and the reasoner with it. Without clearing_plans kappa holds no
+   *  clearing plan (the guidance's alone; a world that only propagates for another's planner reads none) and
+   *  the reasoner is not asked for one, its dearest answer. */
   KnowledgeInstantiator(Reasoner& reasoner, const Scene& scene, const AbstractKnowledge& knowledge, Mode mode,
-                        std::mutex* reasoner_lock = nullptr);
+                        std::mutex* reasoner_lock = nullptr, bool clearing_plans = true);
 
   /** \brief kappa for bodies at poses (indexed as Scene::bodies), the robot holding held. */
   std::shared_ptr<const InstantiatedKnowledge> instantiate(const std::vector<Pose2D>& poses,
@@ -92,6 +94,7 @@ private:
   const AbstractKnowledge& knowledge_;
   Mode mode_;
   std::mutex* reasoner_lock_;
+  bool clearing_plans_;
   std::vector<PlanarBox> body_boxes_local_;  ///< bounding box of each body in its own frame
   mutable std::vector<Pose2D> box_poses_;    ///< the pose each of world_boxes_ was computed for
   mutable std::vector<PlanarBox> world_boxes_;  ///< each body's box at box_poses_: bodies at rest keep theirs

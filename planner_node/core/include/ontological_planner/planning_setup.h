@@ -48,6 +48,8 @@ struct PlanningOptions
   KnowledgeInstantiator::Mode knowledge_mode{KnowledgeInstantiator::Mode::Cached};
   PlannerParameters parameters;
   std::mutex* reasoner_lock{nullptr};  ///< shared by setups planning at once over one reasoner (KnowledgeInstantiator)
+  /// the setup's world propagates for another setup's planner (a thread of one tree): kappa without clearing plans
+  bool propagation_only{false};
 };
 
 /**

@@ -1,0 +1,78 @@
+#ifndef ONTOLOGICAL_PLANNER_EXPANSION_PIPELINE_H
+#define ONTOLOGICAL_PLANNER_EXPANSION_PIPELINE_H
+
+#include <ompl/control/SpaceInformation.h>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace ontological_planner::core
+{
+/**
+ * \brief The worlds a one-tree planner (BatchRRT, BatchKPIECE1) propagates its expansions in, and the order
+ * its threads draw, propagate and add them in.
+ *
+ * The worlds are those of the propagators, the space informations of separate planning setups over the same
+ * scene and knowledge (one per thread; world 0 the calling thread's). Propagation in them must touch nothing
+ * the planner's drawing and adding use.
+ *
+ * run() is a pipeline without rounds: each thread, as it comes free, draws the next expansion, propagates it in
+ * its world while the other threads draw, add and propagate, and comes back for the next. Draws and additions
+ * happen one at a time, in the order of the expansions: expansion k is drawn right after expansion k - w is
+ * added, w the window of the tree as it stands (window()), so the draw of k sees exactly the results of the
+ * expansions before k - w + 1, whatever the threads' timing. With interchangeable worlds (a propagation gives the
+ * same in any of them) any thread propagates any expansion; otherwise expansion k is world k mod n's. Either way
+ * the same draws give the same tree. With one world it is the planner's plain loop: draw, propagate, add.
+ */
+class ExpansionPipeline
+{
+public:
+  static constexpr unsigned int kExpansionsPerWorld = 4;       ///< in flight at most, per world
+  static constexpr unsigned int kTreeStatesPerExpansion = 16;  ///< of the window (chain_2/chain_3/weak_push runs)
+
+  /** What run() asks of its planner: each call but propagate one at a time, in the expansions' order. */
+  struct Steps
+  {
+    std::function<size_t()> window;  ///< how many expansions may be in flight when the next is drawn
+    std::function<bool(size_t slot)> draw;  ///< draws the next expansion into a slot; false: draw no more
+    std::function<void(size_t slot, const ompl::control::SpaceInformation& world)> propagate;  ///< any thread
+    std::function<bool(size_t slot)> add;  ///< adds a slot's expansion to the tree; true: the goal is reached
+  };
+
+  /** \throws std::invalid_argument without a world. */
+  ExpansionPipeline(const std::vector<ompl::control::SpaceInformationPtr>& propagators, bool interchangeable_worlds);
+
+  /**
+   * \brief A one-tree planner's worlds: propagators, or si's own world when there is none.
+   * \throws std::invalid_argument for a propagator over another state space than si's (named by planner).
+   */
+  static std::vector<ompl::control::SpaceInformationPtr>
+  worldsOf(const ompl::control::SpaceInformationPtr& si, std::vector<ompl::control::SpaceInformationPtr> propagators,
+           const std::string& planner);
+  /** \brief Sets up the worlds not set up yet (a planner's setup()). */
+  static void setUp(const std::vector<ompl::control::SpaceInformationPtr>& worlds);
+
+  unsigned int worlds() const { return static_cast<unsigned int>(worlds_.size()); }
+  /** \brief The window of a tree of tree_states states: one expansion per kTreeStatesPerExpansion, at least one
+   * per world, at most slots() (1 with one world). */
+  size_t window(size_t tree_states) const;
+  /** \brief How many expansions can be in flight, the slots a planner keeps them in. */
+  size_t slots() const;
+
+  /**
+   * \brief Draws, propagates and adds expansions until draw declines or add reaches the goal; returns when every
+   * thread is done. After a declined draw the expansions in flight are added too (in order, until the goal);
+   * after the goal they are not. The first exception a step throws in any thread is thrown again, once all have
+   * stopped.
+   */
+  void run(const Steps& steps) const;
+
+private:
+  std::vector<ompl::control::SpaceInformationPtr> worlds_;
+  bool interchangeable_worlds_;
+};
+
+}  // namespace ontological_planner::core
+
+#endif

@@ -1,0 +1,207 @@
+#include "ontological_planner/expansion_pipeline.h"
+
+#include <algorithm>
+#include <atomic>
+#include <exception>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+#include <utility>
+
+namespace ontological_planner::core
+{
+namespace
+{
+constexpr unsigned int kSpinsBeforeYield = 1U << 12;  ///< about a millisecond of pauses
+
+/** A wait of a spin loop: the CPU's pause for a while (an expansion takes a fraction of a millisecond, about what
+ * waking a sleeping thread costs), then the scheduler's yield. */
+void pause(unsigned int& spins)
+{
+#if defined(__x86_64__) || defined(__i386__)
+  if (++spins < kSpinsBeforeYield)
+  {
+    __builtin_ia32_pause();
+    return;
+  }
+#else
+  static_cast<void>(spins);
+#endif
+  std::this_thread::yield();
+}
+
+/** One run(): what its threads share. */
+class Pipeline
+{
+public:
+  Pipeline(const ExpansionPipeline::Steps& steps, const std::vector<ompl::control::SpaceInformationPtr>& worlds,
+           bool interchangeable_worlds, size_t slots)
+    : steps_(steps), worlds_(worlds), interchangeable_worlds_(interchangeable_worlds), slots_(slots), slot_states_(slots)
+  {
+  }
+
+  void run()
+  {
+    std::vector<std::thread> threads;
+    for (unsigned int w = 1; w < worlds_.size(); ++w)
+      threads.emplace_back([this, w] { guarded(w); });
+    guarded(0);
+    for (auto& thread : threads)
+      thread.join();
+    if (failure_)
+      std::rethrow_exception(failure_);
+    for (; !reached_ && added_ < drawn_; ++added_)  // the expansions in flight when drawing stopped
+      reached_ = steps_.add(added_ % slots_);
+  }
+
+private:
+  enum SlotState : int
+  {
+    kInFlight,
+    kPropagated,
+    kFailed
+  };
+
+  void guarded(unsigned int w)
+  {
+    try
+    {
+      work(w);
+    }
+    catch (...)
+    {
+      const std::lock_guard<std::mutex> lock(failure_mutex_);
+      if (!failure_)
+        failure_ = std::current_exception();
+      stopping_ = true;
+    }
+  }
+
+  /** Thread w's loop: the next draw (after the additions it must follow), then its propagation. */
+  void work(unsigned int w)
+  {
+    const ompl::control::SpaceInformation& world = *worlds_[w];
+    const auto n = static_cast<unsigned int>(worlds_.size());
+    while (true)
+    {
+      size_t slot = 0;
+      {
+        std::unique_lock<std::mutex> lock(order_);
+        while (!interchangeable_worlds_ && !stopping_ && drawn_ % n != w)  // expansion k is world k mod n's
+        {
+          lock.unlock();
+          unsigned int spins = 0;
+          pause(spins);
+          lock.lock();
+        }
+        if (stopping_ || !addUpTo(drawn_))
+          return;
+        slot = drawn_ % slots_;
+        if (!steps_.draw(slot))
+        {
+          stopping_ = true;
+          return;
+        }
+        slot_states_[slot].store(kInFlight, std::memory_order_relaxed);
+        ++drawn_;
+      }
+      try
+      {
+        steps_.propagate(slot, world);
+      }
+      catch (...)
+      {
+        slot_states_[slot].store(kFailed, std::memory_order_release);
+        throw;
+      }
+      slot_states_[slot].store(kPropagated, std::memory_order_release);
+    }
+  }
+
+  /** Adds, in order, the expansions the draw of expansion k follows; false when the run is to stop. Holds the
+   * order lock; waits for expansions other threads still propagate. */
+  bool addUpTo(size_t k)
+  {
+    const size_t window = std::clamp<size_t>(steps_.window(), 1, slots_);
+    for (; added_ + window <= k; ++added_)
+    {
+      const size_t slot = added_ % slots_;
+      int state = kInFlight;
+      for (unsigned int spins = 0; (state = slot_states_[slot].load(std::memory_order_acquire)) == kInFlight;)
+        pause(spins);
+      if (state == kFailed)
+      {
+        stopping_ = true;
+        return false;
+      }
+      if (steps_.add(slot))
+      {
+        ++added_;
+        reached_ = true;
+        stopping_ = true;
+        return false;
+      }
+    }
+    return true;
+  }
+
+  const ExpansionPipeline::Steps& steps_;
+  const std::vector<ompl::control::SpaceInformationPtr>& worlds_;
+  const bool interchangeable_worlds_;
+  const size_t slots_;
+  std::vector<std::atomic<int>> slot_states_;
+  std::mutex order_;  ///< held while drawing and adding; guards what follows
+  size_t drawn_{0};
+  size_t added_{0};
+  bool reached_{false};
+  std::atomic<bool> stopping_{false};
+  std::mutex failure_mutex_;
+  std::exception_ptr failure_;
+};
+}  // namespace
+
+ExpansionPipeline::ExpansionPipeline(const std::vector<ompl::control::SpaceInformationPtr>& propagators,
+                                     bool interchangeable_worlds)
+  : worlds_(propagators), interchangeable_worlds_(interchangeable_worlds)
+{
+  if (worlds_.empty())
+    throw std::invalid_argument("ExpansionPipeline: no world to propagate in");
+}
+
+std::vector<ompl::control::SpaceInformationPtr>
+ExpansionPipeline::worldsOf(const ompl::control::SpaceInformationPtr& si,
+                            std::vector<ompl::control::SpaceInformationPtr> propagators, const std::string& planner)
+{
+  if (propagators.empty())
+    propagators.push_back(si);
+  for (const auto& propagator : propagators)
+    if (!propagator || propagator->getStateDimension() != si->getStateDimension() ||
+        propagator->getControlSpace()->getDimension() != si->getControlSpace()->getDimension())
+      throw std::invalid_argument(planner + ": a propagator over another world (states of " +
+                                  std::to_string(propagator ? propagator->getStateDimension() : 0) +
+                                  " values, the planner's of " + std::to_string(si->getStateDimension()) + ")");
+  return propagators;
+}
+
+void ExpansionPipeline::setUp(const std::vector<ompl::control::SpaceInformationPtr>& worlds)
+{
+  for (const auto& world : worlds)
+    if (!world->isSetup())
+      world->setup();
+}
+
+size_t ExpansionPipeline::window(size_t tree_states) const
+{
+  if (worlds() == 1)
+    return 1;
+  return std::clamp<size_t>(tree_states / kTreeStatesPerExpansion, worlds(), slots());
+}
+
+size_t ExpansionPipeline::slots() const { return worlds() == 1 ? 1 : worlds() * kExpansionsPerWorld; }
+
+void ExpansionPipeline::run(const Steps& steps) const
+{
+  Pipeline(steps, worlds_, interchangeable_worlds_, slots()).run();
+}
+
+}  // namespace ontological_planner::core

@@ -1,0 +1,184 @@
+// gtest (ROS-free): the order ExpansionPipeline draws, propagates and adds a one-tree planner's expansions in,
+// whatever its threads' timing.
+#include "ontological_planner/expansion_pipeline.h"
+
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/control/spaces/RealVectorControlSpace.h>
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+using ontological_planner::core::ExpansionPipeline;
+
+namespace
+{
+std::vector<ompl::control::SpaceInformationPtr> worlds(unsigned int n)
+{
+  auto space = std::make_shared<ompl::base::RealVectorStateSpace>(1);
+  space->setBounds(0.0, 1.0);
+  auto controls = std::make_shared<ompl::control::RealVectorControlSpace>(space, 1);
+  std::vector<ompl::control::SpaceInformationPtr> si;
+  for (unsigned int w = 0; w < n; ++w)
+    si.push_back(std::make_shared<ompl::control::SpaceInformation>(space, controls));
+  return si;
+}
+
+/** A planner's view of a run: which expansion each slot holds, and what each step saw. */
+struct Recorder
+{
+  explicit Recorder(const std::vector<ompl::control::SpaceInformationPtr>& worlds, size_t window, size_t draws)
+    : worlds(worlds), window(window), draws(draws)
+  {
+  }
+
+  ExpansionPipeline::Steps steps()
+  {
+    ExpansionPipeline::Steps s;
+    s.window = [this] { return window; };
+    s.draw = [this](size_t slot) {
+      if (drawn == draws)
+        return false;
+      in_slot.at(slot) = drawn;
+      added_before_draw.push_back(added.size());
+      ++drawn;
+      return true;
+    };
+    s.propagate = [this](size_t slot, const ompl::control::SpaceInformation& world) {
+      const size_t k = in_slot[slot];
+      // uneven durations, so that threads finish out of order
+      std::this_thread::sleep_for(std::chrono::microseconds(20 + 37 * (k % 7)));
+      for (size_t w = 0; w < worlds.size(); ++w)
+        if (worlds[w].get() == &world)
+          propagated_in[k] = static_cast<int>(w);
+    };
+    s.add = [this](size_t slot) {
+      added.push_back(in_slot[slot]);
+      return added.back() == goal_at;
+    };
+    return s;
+  }
+
+  std::vector<ompl::control::SpaceInformationPtr> worlds;
+  size_t window;
+  size_t draws;
+  size_t goal_at{static_cast<size_t>(-1)};
+  size_t drawn{0};
+  std::vector<size_t> in_slot = std::vector<size_t>(64);  ///< sized once: propagations read it meanwhile
+  std::vector<size_t> added_before_draw;
+  std::vector<size_t> added;
+  std::vector<int> propagated_in = std::vector<int>(1000, -1);
+};
+}  // namespace
+
+TEST(ExpansionPipeline, EachDrawFollowsTheAdditionOfTheExpansionAWindowBeforeIt)
+{
+  for (const unsigned int n : {2u, 3u})
+    for (const bool interchangeable : {true, false})
+      for (const size_t window : {size_t{1}, size_t{2}, size_t{5}})
+      {
+        const std::string what = std::to_string(n) + " worlds, window " + std::to_string(window) +
+                                 (interchangeable ? ", interchangeable" : ", fixed");
+        const auto si = worlds(n);
+        const ExpansionPipeline pipeline(si, interchangeable);
+        Recorder recorder(si, window, 120);
+        pipeline.run(recorder.steps());
+        ASSERT_EQ(recorder.drawn, 120u) << what;
+        for (size_t k = 0; k < recorder.drawn; ++k)
+          EXPECT_EQ(recorder.added_before_draw[k], k < window ? 0 : k - window + 1) << what << ", draw " << k;
+        ASSERT_EQ(recorder.added.size(), 120u) << what << ": after the last draw the rest is added";
+        for (size_t k = 0; k < recorder.added.size(); ++k)
+          EXPECT_EQ(recorder.added[k], k) << what;
+        for (size_t k = 0; k < recorder.drawn; ++k)
+        {
+          ASSERT_GE(recorder.propagated_in[k], 0) << what << ", expansion " << k;
+          if (!interchangeable)
+          {
+            EXPECT_EQ(recorder.propagated_in[k], static_cast<int>(k % n)) << what << ", expansion " << k;
+          }
+        }
+      }
+}
+
+TEST(ExpansionPipeline, OneWorldDrawsPropagatesAndAddsOneExpansionAtATime)
+{
+  const auto si = worlds(1);
+  const ExpansionPipeline pipeline(si, true);
+  EXPECT_EQ(pipeline.slots(), 1u);
+  EXPECT_EQ(pipeline.window(10000), 1u);
+  Recorder recorder(si, 1, 30);
+  pipeline.run(recorder.steps());
+  for (size_t k = 0; k < 30; ++k)
+  {
+    EXPECT_EQ(recorder.added_before_draw[k], k);
+    EXPECT_EQ(recorder.propagated_in[k], 0);
+  }
+}
+
+TEST(ExpansionPipeline, TheWindowGrowsWithTheTreeFromOneExpansionPerWorldToItsSlots)
+{
+  const ExpansionPipeline pipeline(worlds(2), true);
+  EXPECT_EQ(pipeline.slots(), 2u * ExpansionPipeline::kExpansionsPerWorld);
+  EXPECT_EQ(pipeline.window(1), 2u);
+  EXPECT_EQ(pipeline.window(5 * ExpansionPipeline::kTreeStatesPerExpansion), 5u);
+  EXPECT_EQ(pipeline.window(1000000), pipeline.slots());
+}
+
+TEST(ExpansionPipeline, TheGoalStopsTheRunAndWhatIsInFlightIsNotAdded)
+{
+  const auto si = worlds(2);
+  const ExpansionPipeline pipeline(si, true);
+  Recorder recorder(si, 4, 500);
+  recorder.goal_at = 57;
+  pipeline.run(recorder.steps());
+  ASSERT_EQ(recorder.added.size(), 58u);
+  EXPECT_EQ(recorder.added.back(), 57u);
+  EXPECT_LE(recorder.drawn, 58u + 4u);
+}
+
+TEST(ExpansionPipeline, AStepThatThrowsInAnyThreadEndsTheRunWithItsError)
+{
+  const auto si = worlds(2);
+  const ExpansionPipeline pipeline(si, true);
+  for (const std::string step : {"draw", "propagate", "add"})
+  {
+    Recorder recorder(si, 3, 400);
+    auto steps = recorder.steps();
+    const auto draw = steps.draw;
+    const auto propagate = steps.propagate;
+    const auto add = steps.add;
+    if (step == "draw")
+      steps.draw = [&](size_t slot) {
+        if (recorder.drawn == 41)
+          throw std::runtime_error("draw failed");
+        return draw(slot);
+      };
+    else if (step == "propagate")
+      steps.propagate = [&](size_t slot, const ompl::control::SpaceInformation& world) {
+        propagate(slot, world);
+        if (recorder.in_slot[slot] % 50 == 33)
+          throw std::runtime_error("propagate failed");
+      };
+    else
+      steps.add = [&](size_t slot) {
+        if (recorder.in_slot[slot] == 77)
+          throw std::runtime_error("add failed");
+        return add(slot);
+      };
+    try
+    {
+      pipeline.run(steps);
+      ADD_FAILURE() << step << ": no error";
+    }
+    catch (const std::runtime_error& e)
+    {
+      EXPECT_EQ(std::string(e.what()), step + " failed");
+    }
+    EXPECT_LT(recorder.drawn, 400u) << step << ": the run went on";
+  }
+}
