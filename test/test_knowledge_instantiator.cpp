@@ -167,3 +167,26 @@ TEST(KnowledgeInstantiator, ASituationIsPlannedAgainABoundedNumberOfTimes)
   }
   EXPECT_EQ(k.statistics().reasoner_queries, 1 + KnowledgeInstantiator::kReplansPerSituation);
 }
+
+TEST(KnowledgeInstantiator, AWorldThatOnlyPropagatesGetsKappaWithoutTheClearingPlan)
+{
+  // the threads of one tree propagate in worlds of their own: what they read of kappa (rules 4 to 6) is the same,
+  // the clearing plan (the guidance's, the reasoner's dearest answer) is not asked for
+  const Scene scene = loadScene(kSource + "/scenes/chain_3/scene.yaml");
+  PlanningOptions options;
+  PlanningSetup setup(scene, reasoner(), options);
+  KnowledgeInstantiator guiding(reasoner(), scene, setup.knowledge(), KnowledgeInstantiator::Mode::Cached);
+  KnowledgeInstantiator propagating(reasoner(), scene, setup.knowledge(), KnowledgeInstantiator::Mode::Cached,
+                                    nullptr, false);
+  for (const auto& poses : {chain3WithCrate2At(setup, 1.56, 1.45, 0.0), chain3WithCrate2At(setup, 2.6, 0.4, 0.0)})
+  {
+    const auto all = guiding.instantiate(poses);
+    const auto without_plan = propagating.instantiate(poses);
+    EXPECT_EQ(without_plan->region_valid, all->region_valid);
+    EXPECT_EQ(without_plan->effective_class, all->effective_class);
+    EXPECT_EQ(without_plan->goal_occupants, all->goal_occupants);
+    EXPECT_FALSE(all->goal_occupants.empty());
+    EXPECT_TRUE(without_plan->clearing_plan.empty());
+  }
+  EXPECT_EQ(guiding.instantiate(chain3WithCrate2At(setup, 1.56, 1.45, 0.0))->clearing_plan.size(), 5u);
+}
