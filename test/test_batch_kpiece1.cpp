@@ -235,18 +235,20 @@ TEST(ParallelMode, UnknownModesAndOneTreeForARacingPlannerAreRefused)
   EXPECT_FALSE(unknown.attempted);
   EXPECT_NE(unknown.message.find("parallel_mode must be auto, race or one_tree, got 'fastest'"), std::string::npos)
       << unknown.message;
-  for (const std::string name : {"PDST", "SST", "EST"})
+  for (const std::string name : {"PDST", "EST"})
   {
     const auto refused = planner.plan(twoThreads(name, "one_tree", 1));
     EXPECT_FALSE(refused.attempted) << name;
-    EXPECT_NE(refused.message.find("only KPIECE1 and RRT grow one tree"), std::string::npos) << refused.message;
+    EXPECT_NE(refused.message.find("only KPIECE1, RRT and SST grow one tree"), std::string::npos) << refused.message;
     auto race = twoThreads(name, "race", 1);
     race.use_knowledge = true;
     EXPECT_TRUE(planner.plan(race).success) << name;
   }
   EXPECT_TRUE(growsOneTree("RRT", "auto"));
   EXPECT_TRUE(growsOneTree("KPIECE1", "auto"));
+  EXPECT_TRUE(growsOneTree("SST", "auto"));
   EXPECT_FALSE(growsOneTree("PDST", "auto"));
+  EXPECT_FALSE(growsOneTree("EST", "auto"));
   EXPECT_TRUE(growsOneTree("KPIECE1", "one_tree"));
   EXPECT_FALSE(growsOneTree("RRT", "race"));
 }

@@ -12,6 +12,9 @@
 
 #include <cmath>
 #include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
 
 using namespace test_support;
 
@@ -20,18 +23,28 @@ namespace
 /** An SST problem over scene as MotionPlanner poses it (guided controls with knowledge). */
 struct SSTProblem
 {
-  SSTProblem(const Scene& scene, bool knowledge, unsigned int seed, double heading_bias = PlannerParameters().heading_bias)
+  /** worlds > 1: the planner's threads propagate in as many worlds of their own */
+  SSTProblem(const Scene& scene, bool knowledge, unsigned int seed, double heading_bias = PlannerParameters().heading_bias,
+             unsigned int worlds = 1)
   {
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     ompl::RNG::setSeed(seed);
     PlanningOptions options;
     options.use_knowledge = knowledge;
+    options.reasoner_lock = &reasoner_lock;
     setup = std::make_unique<PlanningSetup>(scene, reasoner(), options);
+    std::vector<ompl::control::SpaceInformationPtr> propagators;
+    options.propagation_only = true;
+    for (unsigned int w = 0; worlds > 1 && w < worlds; ++w)
+    {
+      workers.push_back(std::make_unique<PlanningSetup>(scene, reasoner(), options, setup->knowledge()));
+      propagators.push_back(workers.back()->spaceInformation());
+    }
     PlanRequest request;
     request.seed = seed;
     request.parameters.heading_bias = heading_bias;
-    setUpPlanningProblem(*setup, request, [this](const ompl::control::SpaceInformationPtr& si) {
-      planner = std::make_shared<StateGuidedSST>(si);
+    setUpPlanningProblem(*setup, request, [&](const ompl::control::SpaceInformationPtr& si) {
+      planner = std::make_shared<StateGuidedSST>(si, propagators);
       return planner;
     });
   }
@@ -43,7 +56,9 @@ struct SSTProblem
     return data.numVertices();
   }
 
+  std::mutex reasoner_lock;  ///< the worlds' threads ask the one reasoner in turn
   std::unique_ptr<PlanningSetup> setup;
+  std::vector<std::unique_ptr<PlanningSetup>> workers;
   std::shared_ptr<StateGuidedSST> planner;
 };
 }  // namespace
@@ -101,4 +116,47 @@ TEST(StateGuidedSST, ItsParametersAreSetByName)
   EXPECT_FALSE(refused.success);
   EXPECT_NE(refused.message.find("SST refuses parameter 'range'"), std::string::npos) << refused.message;
   EXPECT_NE(refused.message.find("pruning_radius"), std::string::npos) << refused.message;
+}
+
+TEST(StateGuidedSST, TwoWorldsGrowOneTreeTheSameForASeedEachEdgeItsControlPropagated)
+{
+  // the threads propagate in worlds of their own; the tree's edges re-propagate exactly in the planner's world
+  const Scene clutter = loadScene(kSource + "/scenes/clutter_8/scene.yaml");
+  for (const bool knowledge : {true, false})
+    for (const unsigned int seed : {2u, 3u})
+    {
+      const std::string what = std::string(knowledge ? "knowledge" : "baseline") + " seed " + std::to_string(seed);
+      const auto grow = [&] {
+        auto problem = std::make_unique<SSTProblem>(clutter, knowledge, seed, PlannerParameters().heading_bias, 2);
+        EXPECT_EQ(problem->setup->simpleSetup().solve(10.0), ompl::base::PlannerStatus::EXACT_SOLUTION) << what;
+        return problem;
+      };
+      const auto first = grow();
+      const auto again = grow();
+      EXPECT_EQ(first->treeStates(), again->treeStates()) << what;
+      expectEdgesArePropagations(*first->setup, 10, what);
+    }
+}
+
+TEST(StateGuidedSST, TwoThreadsOfARequestGrowOneTreeAndAnswerWithItsSeed)
+{
+  ASSERT_TRUE(odeRandomPerThread());
+  const Scene chain = loadScene(kSource + "/scenes/chain_2/scene.yaml");
+  MotionPlanner planner(chain, reasoner());
+  for (const bool knowledge : {true, false})
+  {
+    PlanRequest request;
+    request.planner = "SST";
+    request.use_knowledge = knowledge;
+    request.seed = 3;
+    request.parameters.threads = 2;
+    const auto first = planner.plan(request);
+    const auto again = planner.plan(request);
+    ASSERT_TRUE(first.success) << first.message;
+    EXPECT_EQ(first.seed, 3u);
+    EXPECT_EQ(first.tree_states, again.tree_states) << (knowledge ? "knowledge" : "baseline");
+    ASSERT_EQ(first.trajectory.size(), again.trajectory.size());
+    for (size_t i = 0; i < first.trajectory.size(); ++i)
+      ASSERT_EQ(first.trajectory[i][first.robot].x, again.trajectory[i][first.robot].x);
+  }
 }

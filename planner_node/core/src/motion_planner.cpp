@@ -77,7 +77,7 @@ const std::vector<std::string>& parallelModes()
   return modes;
 }
 
-bool canGrowOneTree(const std::string& planner) { return planner == "KPIECE1" || planner == "RRT"; }
+bool canGrowOneTree(const std::string& planner) { return planner == "KPIECE1" || planner == "RRT" || planner == "SST"; }
 
 bool growsOneTree(const std::string& planner, const std::string& parallel_mode)
 {
@@ -97,7 +97,7 @@ ompl::base::PlannerPtr createPlanner(const std::string& name, const ompl::contro
   else if (name == "PDST")
     planner = withGoalBias<ompl::control::PDST>(si, p.goal_bias);
   else if (name == "SST")
-    planner = withGoalBias<StateGuidedSST>(si, p.goal_bias);
+    planner = withGoalBias<StateGuidedSST>(si, p.goal_bias, propagators, interchangeable_worlds);
   else if (name == "EST")
     planner = withGoalBias<ompl::control::EST>(si, p.goal_bias);
   else
@@ -149,7 +149,7 @@ std::optional<std::string> requestProblem(const PlanRequest& request)
     return "parallel_mode must be " + known + ", got '" + mode + "'";
   }
   if (mode == "one_tree" && !canGrowOneTree(request.planner))
-    return "parallel_mode one_tree: only KPIECE1 and RRT grow one tree with several threads (" + request.planner +
+    return "parallel_mode one_tree: only KPIECE1, RRT and SST grow one tree with several threads (" + request.planner +
            " races instances: parallel_mode race or auto)";
   const PlannerParameters& p = request.parameters;
   if (!(p.goal_bias >= 0.0 && p.goal_bias <= 1.0))

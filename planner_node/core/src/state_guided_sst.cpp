@@ -1,17 +1,24 @@
 #include "ontological_planner/state_guided_sst.h"
 
 #include "ontological_planner/control_tree.h"
+#include "ontological_planner/expansion_pipeline.h"
 
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/tools/config/SelfConfig.h>
 
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace ontological_planner::core
 {
-StateGuidedSST::StateGuidedSST(const ompl::control::SpaceInformationPtr& si)
-  : ompl::base::Planner(si, "SST"), siC_(si.get())
+StateGuidedSST::StateGuidedSST(const ompl::control::SpaceInformationPtr& si,
+                               std::vector<ompl::control::SpaceInformationPtr> propagators,
+                               bool interchangeable_worlds)
+  : ompl::base::Planner(si, "SST")
+  , siC_(si.get())
+  , propagators_(ExpansionPipeline::worldsOf(si, std::move(propagators), "StateGuidedSST"))
+  , interchangeable_worlds_(interchangeable_worlds)
 {
   specs_.approximateSolutions = true;
   specs_.optimizingPaths = true;
@@ -38,6 +45,7 @@ void StateGuidedSST::setup()
     objective_ = pdef_->getOptimizationObjective();
   else
     objective_ = std::make_shared<ompl::base::PathLengthOptimizationObjective>(si_);
+  ExpansionPipeline::setUp(propagators_);
 }
 
 void StateGuidedSST::clear()
@@ -141,12 +149,65 @@ void StateGuidedSST::retire(Motion* motion)
   }
 }
 
+void StateGuidedSST::draw(Expansion& e, ompl::base::State* target, ompl::base::GoalSampleableRegion* goal)
+{
+  if (goal && rng_.uniform01() < goal_bias_ && goal->canSample())
+    goal->sampleGoal(target);
+  else
+    sampler_->sampleUniform(target);
+  e.from = selectNode(target);
+  ++e.from->children;
+  control_sampler_->sample(e.control, e.from->state);
+  e.steps = control_sampler_->sampleStepCount(siC_->getMinControlDuration(), siC_->getMaxControlDuration());
+}
+
+bool StateGuidedSST::add(Expansion& e, ompl::base::Goal& goal, Progress& progress)
+{
+  Motion* from = e.from;
+  const auto dropped = [&] {
+    --from->children;
+    if (from->inactive)
+      retire(from);  // beaten while the expansion was in flight: removed now if it is a leaf
+    return false;
+  };
+  if (e.valid_steps < siC_->getMinControlDuration())
+    return dropped();
+  const ompl::base::Cost cost = objective_->combineCosts(from->cost, objective_->motionCost(from->state, e.end));
+  Witness* witness = witnessOf(e.end);
+  if (witness && !objective_->isCostBetterThan(cost, witness->representative->cost))
+    return dropped();
+  auto* motion = new Motion;
+  motion->state = si_->cloneState(e.end);
+  motion->control = siC_->cloneControl(e.control);
+  motion->steps = e.valid_steps;
+  motion->parent = from;  // the expansion's count among from's children is the motion's
+  motion->cost = cost;
+  nn_->add(motion);
+  represent(witness, motion);
+  double distance = 0.0;
+  const auto si = std::static_pointer_cast<ompl::control::SpaceInformation>(si_);
+  if (goal.isSatisfied(motion->state, &distance))
+  {
+    if (objective_->isCostBetterThan(cost, progress.solution_cost))
+    {
+      progress.solution = control_tree::pathTo(si, motion);
+      progress.solution_cost = cost;
+      return objective_->isSatisfied(cost);
+    }
+  }
+  else if (!progress.solution && distance < progress.approximation_distance)
+  {
+    progress.approximation = control_tree::pathTo(si, motion);
+    progress.approximation_distance = distance;
+  }
+  return false;
+}
+
 ompl::base::PlannerStatus StateGuidedSST::solve(const ompl::base::PlannerTerminationCondition& ptc)
 {
   checkValidity();
   ompl::base::Goal* goal = pdef_->getGoal().get();
   auto* goal_s = dynamic_cast<ompl::base::GoalSampleableRegion*>(goal);
-  const auto si = std::static_pointer_cast<ompl::control::SpaceInformation>(si_);
   while (const ompl::base::State* start = pis_.nextStart())
   {
     auto* motion = new Motion;
@@ -167,59 +228,40 @@ ompl::base::PlannerStatus StateGuidedSST::solve(const ompl::base::PlannerTermina
   if (!control_sampler_)
     control_sampler_ = siC_->allocControlSampler();
 
-  ompl::base::State* target = si_->allocState();
-  ompl::base::State* end = si_->allocState();
-  ompl::control::Control* control = siC_->allocControl();
-  std::shared_ptr<ompl::control::PathControl> solution, approximation;
-  ompl::base::Cost solution_cost = objective_->infiniteCost();
-  double approximation_distance = std::numeric_limits<double>::infinity();
-  while (!ptc)
+  const ExpansionPipeline pipeline(propagators_, interchangeable_worlds_);
+  std::vector<Expansion> slots(pipeline.slots());
+  for (auto& e : slots)
   {
-    if (goal_s && rng_.uniform01() < goal_bias_ && goal_s->canSample())
-      goal_s->sampleGoal(target);
-    else
-      sampler_->sampleUniform(target);
-    Motion* from = selectNode(target);
-    control_sampler_->sample(control, from->state);
-    const unsigned int steps =
-        control_sampler_->sampleStepCount(siC_->getMinControlDuration(), siC_->getMaxControlDuration());
-    const unsigned int valid = siC_->propagateWhileValid(from->state, control, static_cast<int>(steps), end);
-    if (valid < siC_->getMinControlDuration())
-      continue;
-    const ompl::base::Cost cost = objective_->combineCosts(from->cost, objective_->motionCost(from->state, end));
-    Witness* witness = witnessOf(end);
-    if (witness && !objective_->isCostBetterThan(cost, witness->representative->cost))
-      continue;
-    auto* motion = new Motion;
-    motion->state = si_->cloneState(end);
-    motion->control = siC_->cloneControl(control);
-    motion->steps = valid;
-    motion->parent = from;
-    motion->cost = cost;
-    ++from->children;
-    nn_->add(motion);
-    represent(witness, motion);
-    double distance = 0.0;
-    if (goal->isSatisfied(motion->state, &distance))
-    {
-      if (objective_->isCostBetterThan(cost, solution_cost))
-      {
-        solution = control_tree::pathTo(si, motion);
-        solution_cost = cost;
-        if (objective_->isSatisfied(cost))
-          break;
-      }
-    }
-    else if (!solution && distance < approximation_distance)
-    {
-      approximation = control_tree::pathTo(si, motion);
-      approximation_distance = distance;
-    }
+    e.control = siC_->allocControl();
+    e.end = si_->allocState();
+  }
+  ompl::base::State* target = si_->allocState();
+  Progress progress;
+  progress.solution_cost = objective_->infiniteCost();
+  ExpansionPipeline::Steps steps;
+  steps.window = [&] { return pipeline.window(nn_->size()); };
+  steps.draw = [&](size_t i) {
+    if (ptc)
+      return false;
+    draw(slots[i], target, goal_s);
+    return true;
+  };
+  steps.propagate = [&](size_t i, const ompl::control::SpaceInformation& world) {
+    Expansion& e = slots[i];
+    e.valid_steps = world.propagateWhileValid(e.from->state, e.control, static_cast<int>(e.steps), e.end);
+  };
+  steps.add = [&](size_t i) { return add(slots[i], *goal, progress); };
+  pipeline.run(steps);
+  for (auto& e : slots)
+  {
+    siC_->freeControl(e.control);
+    si_->freeState(e.end);
   }
   si_->freeState(target);
-  si_->freeState(end);
-  siC_->freeControl(control);
 
+  const auto& solution = progress.solution;
+  const auto& approximation = progress.approximation;
+  const double approximation_distance = progress.approximation_distance;
   if (solution)
   {
     pdef_->addSolutionPath(solution, false, 0.0, getName());

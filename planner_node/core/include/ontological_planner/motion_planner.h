@@ -117,7 +117,7 @@ const std::vector<std::string>& plannerNames();
 const std::vector<std::string>& parallelModes();
 
 /** \brief Whether the planner can grow one tree whose expansions several worlds propagate at once (KPIECE1:
- * BatchKPIECE1, RRT: BatchRRT). */
+ * BatchKPIECE1, RRT: BatchRRT, SST: StateGuidedSST). */
 bool canGrowOneTree(const std::string& planner);
 
 /** \brief Whether a request for the planner in that parallel_mode grows one tree (else it races instances). */

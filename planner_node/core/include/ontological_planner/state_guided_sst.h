@@ -8,7 +8,11 @@
 #include <ompl/control/SpaceInformation.h>
 #include <ompl/datastructures/NearestNeighbors.h>
 
+#include <ompl/control/PathControl.h>
+
+#include <limits>
 #include <memory>
+#include <vector>
 
 namespace ontological_planner::core
 {
@@ -24,11 +28,22 @@ namespace ontological_planner::core
  * reaches the witness's ball more cheaply than the witness's representative, which then turns inactive; inactive
  * leaves are removed. Costs are those of the problem's optimisation objective (path length unless set); the
  * search ends when a solution's cost satisfies it.
+ *
+ * With n propagators (one per thread of PlannerParameters::threads) the threads grow the one tree: each draws the
+ * next expansion (target, selection, control, duration), propagates it in its world while the others draw and
+ * add, and the motions are judged against the witnesses and join the tree in the order drawn (ExpansionPipeline:
+ * the same seed and number of propagators give the same tree). A state an expansion in flight starts from
+ * counts as one of its children until the expansion is added, so it is not removed meanwhile.
  */
 class StateGuidedSST : public ompl::base::Planner
 {
 public:
-  explicit StateGuidedSST(const ompl::control::SpaceInformationPtr& si);
+  /** \brief propagators: the SpaceInformation of each thread's world (none: si's own world, one thread);
+   * interchangeable worlds: a propagation gives the same in any of them (ExpansionPipeline).
+   * \throws std::invalid_argument for a propagator over another state space. */
+  explicit StateGuidedSST(const ompl::control::SpaceInformationPtr& si,
+                          std::vector<ompl::control::SpaceInformationPtr> propagators = {},
+                          bool interchangeable_worlds = true);
   ~StateGuidedSST() override;
 
   ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
@@ -62,6 +77,29 @@ private:
     Motion* representative{nullptr};
   };
 
+  /** One drawn expansion: from a tree state with control for steps; what propagation made of it. */
+  struct Expansion
+  {
+    Motion* from{nullptr};
+    ompl::control::Control* control{nullptr};
+    unsigned int steps{0};
+    ompl::base::State* end{nullptr};
+    unsigned int valid_steps{0};  ///< steps propagated before the first invalid state
+  };
+
+  /** What the additions came to: the solution, else the path nearest the goal. */
+  struct Progress
+  {
+    std::shared_ptr<ompl::control::PathControl> solution;
+    std::shared_ptr<ompl::control::PathControl> approximation;
+    ompl::base::Cost solution_cost;
+    double approximation_distance{std::numeric_limits<double>::infinity()};
+  };
+
+  /** Draws e from the tree as it stands; e.from counts it as a child until add(). */
+  void draw(Expansion& e, ompl::base::State* target, ompl::base::GoalSampleableRegion* goal);
+  /** Judges e's motion against the witnesses and adds it; true when the search is over (the cost satisfied). */
+  bool add(Expansion& e, ompl::base::Goal& goal, Progress& progress);
   Motion* selectNode(const ompl::base::State* target) const;
   /** The witness whose ball holds state, or nullptr when none lies within pruning_radius. */
   Witness* witnessOf(const ompl::base::State* state) const;
@@ -72,6 +110,8 @@ private:
   void freeMemory();
 
   const ompl::control::SpaceInformation* siC_;
+  std::vector<ompl::control::SpaceInformationPtr> propagators_;
+  bool interchangeable_worlds_;
   ompl::base::StateSamplerPtr sampler_;
   ompl::control::ControlSamplerPtr control_sampler_;
   std::shared_ptr<ompl::NearestNeighbors<Motion*>> nn_;         ///< the active and inactive tree states
