@@ -39,23 +39,19 @@ box_to_world(Pose, Box, _) :-
 %
 %   True when the interiors of two oriented boxes intersect.
 
-boxes_overlap(A, B) :-
-    A = box(Ax, Ay, YawA, AHx, AHy),
-    B = box(Bx, By, YawB, BHx, BHy),
+boxes_overlap(box(Ax, Ay, YawA, AHx, AHy), box(Bx, By, YawB, BHx, BHy)) :-
     % boxes whose circumcircles are apart cannot overlap: most pairs end here, without a sine
-    Dx is Ax - Bx, Dy is Ay - By,
+    Dx is Bx - Ax, Dy is By - Ay,
     Reach is sqrt(AHx*AHx + AHy*AHy) + sqrt(BHx*BHx + BHy*BHy),
     Dx*Dx + Dy*Dy < Reach*Reach,
-    forall(member(Axis, [YawA, YawA+pi/2, YawB, YawB+pi/2]),
-           overlap_on_axis(A, B, Axis)).
-
-overlap_on_axis(A, B, Angle) :-
-    Ux is cos(Angle), Uy is sin(Angle),
-    projection(A, Ux, Uy, MinA, MaxA),
-    projection(B, Ux, Uy, MinB, MaxB),
+    % the separating-axis test on the four axes of the two boxes; C and S: cosine and sine of YawB - YawA
+    Ca is cos(YawA), Sa is sin(YawA), Cb is cos(YawB), Sb is sin(YawB),
+    C is abs(Ca*Cb + Sa*Sb), S is abs(Ca*Sb - Sa*Cb),
     tolerance(Tol),
-    MinA < MaxB - Tol,
-    MinB < MaxA - Tol.
+    abs(Dx*Ca + Dy*Sa) < AHx + BHx*C + BHy*S - Tol,
+    abs(Dy*Ca - Dx*Sa) < AHy + BHx*S + BHy*C - Tol,
+    abs(Dx*Cb + Dy*Sb) < BHx + AHx*C + AHy*S - Tol,
+    abs(Dy*Cb - Dx*Sb) < BHy + AHx*S + AHy*C - Tol.
 
 %!  projection(+Box, +Ux, +Uy, -Min, -Max) is det.
 %

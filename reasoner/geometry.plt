@@ -11,6 +11,16 @@ test(separated_by_rotated_axis, fail) :-
     boxes_overlap(box(0, 0, 0, 1, 1), box(2.3, 2.3, 0.7853981633974483, 1, 1)).
 test(rotated_overlap) :-
     boxes_overlap(box(0, 0, 0, 1, 1), box(2.2, 0, 0.7853981633974483, 1, 1)).
+test(separated_by_the_second_box_s_cross_axis_alone, fail) :-
+    % a long thin box turned by 0.2 rad above a square: A's axes and B's long axis all overlap
+    boxes_overlap(box(0, 0, 0, 1, 1), box(0, 1.6, 0.2, 3, 0.3)).
+test(overlap_across_the_second_box_s_cross_axis) :-
+    boxes_overlap(box(0, 0, 0, 1, 1), box(0, 1.4, 0.2, 3, 0.3)).
+test(turned_boxes_touching_along_a_face_do_not_overlap, fail) :-
+    X is 2*cos(0.5), Y is 2*sin(0.5),
+    boxes_overlap(box(0, 0, 0.5, 1, 0.5), box(X, Y, 0.5, 1, 0.5)).
+test(a_box_whose_centre_lies_in_another_turned_one_overlaps_it) :-
+    boxes_overlap(box(0, 0, 0.3, 1, 0.2), box(0.5, 0.1, 1.9, 0.8, 0.1)).
 test(circle_touching_face) :-
     box_circle_overlap(box(0, 0, 0, 1, 1), 1.4, 0, 0.5).
 test(circle_off_corner, fail) :-

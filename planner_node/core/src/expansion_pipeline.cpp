@@ -87,10 +87,9 @@ private:
       size_t slot = 0;
       {
         std::unique_lock<std::mutex> lock(order_);
-        while (!interchangeable_worlds_ && !stopping_ && drawn_ % n != w)  // expansion k is world k mod n's
+        for (unsigned int spins = 0; !interchangeable_worlds_ && !stopping_ && drawn_ % n != w;)
         {
-          lock.unlock();
-          unsigned int spins = 0;
+          lock.unlock();  // expansion k is world k mod n's
           pause(spins);
           lock.lock();
         }
