@@ -42,12 +42,9 @@ struct Recorder
     ExpansionPipeline::Steps s;
     s.window = [this] { return window; };
     s.draw = [this](size_t slot) {
-      if (drawn == draws)
-        return false;
       in_slot.at(slot) = drawn;
       added_before_draw.push_back(added.size());
       ++drawn;
-      return true;
     };
     s.propagate = [this](size_t slot, const ompl::control::SpaceInformation& world) {
       const size_t k = in_slot[slot];
@@ -62,6 +59,12 @@ struct Recorder
       return added.back() == goal_at;
     };
     return s;
+  }
+
+  /** Holds once draws expansions are drawn (asked before each draw). */
+  ompl::base::PlannerTerminationCondition allDrawn()
+  {
+    return ompl::base::PlannerTerminationCondition([this] { return drawn == draws; });
   }
 
   std::vector<ompl::control::SpaceInformationPtr> worlds;
@@ -87,7 +90,7 @@ TEST(ExpansionPipeline, EachDrawFollowsTheAdditionOfTheExpansionAWindowBeforeIt)
         const auto si = worlds(n);
         const ExpansionPipeline pipeline(si, interchangeable);
         Recorder recorder(si, window, 120);
-        pipeline.run(recorder.steps());
+        pipeline.run(recorder.steps(), recorder.allDrawn());
         ASSERT_EQ(recorder.drawn, 120u) << what;
         for (size_t k = 0; k < recorder.drawn; ++k)
           EXPECT_EQ(recorder.added_before_draw[k], k < window ? 0 : k - window + 1) << what << ", draw " << k;
@@ -112,7 +115,7 @@ TEST(ExpansionPipeline, OneWorldDrawsPropagatesAndAddsOneExpansionAtATime)
   EXPECT_EQ(pipeline.slots(), 1u);
   EXPECT_EQ(pipeline.window(10000), 1u);
   Recorder recorder(si, 1, 30);
-  pipeline.run(recorder.steps());
+  pipeline.run(recorder.steps(), recorder.allDrawn());
   for (size_t k = 0; k < 30; ++k)
   {
     EXPECT_EQ(recorder.added_before_draw[k], k);
@@ -135,7 +138,7 @@ TEST(ExpansionPipeline, TheGoalStopsTheRunAndWhatIsInFlightIsNotAdded)
   const ExpansionPipeline pipeline(si, true);
   Recorder recorder(si, 4, 500);
   recorder.goal_at = 57;
-  pipeline.run(recorder.steps());
+  pipeline.run(recorder.steps(), recorder.allDrawn());
   ASSERT_EQ(recorder.added.size(), 58u);
   EXPECT_EQ(recorder.added.back(), 57u);
   EXPECT_LE(recorder.drawn, 58u + 4u);
@@ -156,7 +159,7 @@ TEST(ExpansionPipeline, AStepThatThrowsInAnyThreadEndsTheRunWithItsError)
       steps.draw = [&](size_t slot) {
         if (recorder.drawn == 41)
           throw std::runtime_error("draw failed");
-        return draw(slot);
+        draw(slot);
       };
     else if (step == "propagate")
       steps.propagate = [&](size_t slot, const ompl::control::SpaceInformation& world) {
@@ -172,7 +175,7 @@ TEST(ExpansionPipeline, AStepThatThrowsInAnyThreadEndsTheRunWithItsError)
       };
     try
     {
-      pipeline.run(steps);
+      pipeline.run(steps, recorder.allDrawn());
       ADD_FAILURE() << step << ": no error";
     }
     catch (const std::runtime_error& e)

@@ -148,18 +148,13 @@ ompl::base::PlannerStatus BatchKPIECE1::solveInPipeline(const ompl::base::Planne
   Progress progress;
   ExpansionPipeline::Steps steps;
   steps.window = [&] { return pipeline.window(tree_.size); };
-  steps.draw = [&](size_t i) {
-    if (ptc)
-      return false;
-    draw(slots[i], close_samples);
-    return true;
-  };
+  steps.draw = [&](size_t i) { draw(slots[i], close_samples); };
   steps.propagate = [&](size_t i, const ompl::control::SpaceInformation& world) {
     Expansion& e = slots[i];
     e.valid_steps = world.propagateWhileValid(e.from->state, e.control, static_cast<int>(e.steps), e.states, false);
   };
   steps.add = [&](size_t i) { return add(slots[i], *goal, close_samples, progress); };
-  pipeline.run(steps);
+  pipeline.run(steps, ptc);
   for (auto& e : slots)
   {
     siC_->freeControl(e.control);

@@ -161,15 +161,10 @@ ompl::base::PlannerStatus BatchRRT::solve(const ompl::base::PlannerTerminationCo
   double closest_distance = std::numeric_limits<double>::infinity();
   ExpansionPipeline::Steps steps;
   steps.window = [&] { return pipeline.window(nn_->size()); };
-  steps.draw = [&](size_t i) {
-    if (ptc)
-      return false;
-    draw(slots[i], target, goal_s);
-    return true;
-  };
+  steps.draw = [&](size_t i) { draw(slots[i], target, goal_s); };
   steps.propagate = [&](size_t i, const ompl::control::SpaceInformation& world) { propagate(slots[i], world); };
   steps.add = [&](size_t i) { return add(slots[i], *goal, solution, closest, closest_distance); };
-  pipeline.run(steps);
+  pipeline.run(steps, ptc);
   for (auto& e : slots)  // expansions after the solution
   {
     for (auto* state : e.states)

@@ -34,9 +34,14 @@ void pause(unsigned int& spins)
 class Pipeline
 {
 public:
-  Pipeline(const ExpansionPipeline::Steps& steps, const std::vector<ompl::control::SpaceInformationPtr>& worlds,
-           bool interchangeable_worlds, size_t slots)
-    : steps_(steps), worlds_(worlds), interchangeable_worlds_(interchangeable_worlds), slots_(slots), slot_states_(slots)
+  Pipeline(const ExpansionPipeline::Steps& steps, const ompl::base::PlannerTerminationCondition& ptc,
+           const std::vector<ompl::control::SpaceInformationPtr>& worlds, bool interchangeable_worlds, size_t slots)
+    : steps_(steps)
+    , ptc_(ptc)
+    , worlds_(worlds)
+    , interchangeable_worlds_(interchangeable_worlds)
+    , slots_(slots)
+    , slot_states_(slots)
   {
   }
 
@@ -50,7 +55,7 @@ public:
       thread.join();
     if (failure_)
       std::rethrow_exception(failure_);
-    for (; !reached_ && added_ < drawn_; ++added_)  // the expansions in flight when drawing stopped
+    for (; !reached_ && added_ < drawn_; ++added_)  // the expansions in flight when ptc stopped the draws
       reached_ = steps_.add(added_ % slots_);
   }
 
@@ -95,12 +100,13 @@ private:
         }
         if (stopping_ || !addUpTo(drawn_))
           return;
-        slot = drawn_ % slots_;
-        if (!steps_.draw(slot))
+        if (ptc_)
         {
           stopping_ = true;
           return;
         }
+        slot = drawn_ % slots_;
+        steps_.draw(slot);
         slot_states_[slot].store(kInFlight, std::memory_order_relaxed);
         ++drawn_;
       }
@@ -145,6 +151,7 @@ private:
   }
 
   const ExpansionPipeline::Steps& steps_;
+  const ompl::base::PlannerTerminationCondition& ptc_;  ///< asked under the order lock, before each draw
   const std::vector<ompl::control::SpaceInformationPtr>& worlds_;
   const bool interchangeable_worlds_;
   const size_t slots_;
@@ -198,9 +205,9 @@ size_t ExpansionPipeline::window(size_t tree_states) const
 
 size_t ExpansionPipeline::slots() const { return worlds() == 1 ? 1 : worlds() * kExpansionsPerWorld; }
 
-void ExpansionPipeline::run(const Steps& steps) const
+void ExpansionPipeline::run(const Steps& steps, const ompl::base::PlannerTerminationCondition& ptc) const
 {
-  Pipeline(steps, worlds_, interchangeable_worlds_, slots()).run();
+  Pipeline(steps, ptc, worlds_, interchangeable_worlds_, slots()).run();
 }
 
 }  // namespace ontological_planner::core

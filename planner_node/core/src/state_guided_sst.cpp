@@ -240,18 +240,13 @@ ompl::base::PlannerStatus StateGuidedSST::solve(const ompl::base::PlannerTermina
   progress.solution_cost = objective_->infiniteCost();
   ExpansionPipeline::Steps steps;
   steps.window = [&] { return pipeline.window(nn_->size()); };
-  steps.draw = [&](size_t i) {
-    if (ptc)
-      return false;
-    draw(slots[i], target, goal_s);
-    return true;
-  };
+  steps.draw = [&](size_t i) { draw(slots[i], target, goal_s); };
   steps.propagate = [&](size_t i, const ompl::control::SpaceInformation& world) {
     Expansion& e = slots[i];
     e.valid_steps = world.propagateWhileValid(e.from->state, e.control, static_cast<int>(e.steps), e.end);
   };
   steps.add = [&](size_t i) { return add(slots[i], *goal, progress); };
-  pipeline.run(steps);
+  pipeline.run(steps, ptc);
   for (auto& e : slots)
   {
     siC_->freeControl(e.control);

@@ -1,6 +1,7 @@
 #ifndef ONTOLOGICAL_PLANNER_EXPANSION_PIPELINE_H
 #define ONTOLOGICAL_PLANNER_EXPANSION_PIPELINE_H
 
+#include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/control/SpaceInformation.h>
 
 #include <functional>
@@ -35,7 +36,7 @@ public:
   struct Steps
   {
     std::function<size_t()> window;  ///< how many expansions may be in flight when the next is drawn
-    std::function<bool(size_t slot)> draw;  ///< draws the next expansion into a slot; false: draw no more
+    std::function<void(size_t slot)> draw;  ///< draws the next expansion into a slot
     std::function<void(size_t slot, const ompl::control::SpaceInformation& world)> propagate;  ///< any thread
     std::function<bool(size_t slot)> add;  ///< adds a slot's expansion to the tree; true: the goal is reached
   };
@@ -61,12 +62,12 @@ public:
   size_t slots() const;
 
   /**
-   * \brief Draws, propagates and adds expansions until draw declines or add reaches the goal; returns when every
-   * thread is done. After a declined draw the expansions in flight are added too (in order, until the goal);
+   * \brief Draws, propagates and adds expansions until ptc holds before a draw or add reaches the goal; returns
+   * when every thread is done. After ptc the expansions in flight are added too (in order, until the goal);
    * after the goal they are not. The first exception a step throws in any thread is thrown again, once all have
    * stopped.
    */
-  void run(const Steps& steps) const;
+  void run(const Steps& steps, const ompl::base::PlannerTerminationCondition& ptc) const;
 
 private:
   std::vector<ompl::control::SpaceInformationPtr> worlds_;
