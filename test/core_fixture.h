@@ -2,6 +2,7 @@
 #ifndef ONTOLOGICAL_PLANNER_TEST_CORE_FIXTURE_H
 #define ONTOLOGICAL_PLANNER_TEST_CORE_FIXTURE_H
 
+#include "ontological_planner/motion_planner.h"
 #include "ontological_planner/planning_setup.h"
 #include "ontological_planner/prolog_reasoner.h"
 
@@ -74,6 +75,44 @@ inline unsigned int expectEdgesArePropagations(PlanningSetup& setup, unsigned in
     }
   }
   return truncated;
+}
+
+/** Both answers succeeded with the same tree and robot path. */
+inline void expectSameAnswer(const PlanResult& first, const PlanResult& second, const std::string& what)
+{
+  ASSERT_TRUE(first.success) << what << ": " << first.message;
+  ASSERT_TRUE(second.success) << what << ": " << second.message;
+  EXPECT_EQ(second.tree_states, first.tree_states) << what;
+  ASSERT_EQ(second.trajectory.size(), first.trajectory.size()) << what;
+  for (size_t i = 0; i < first.trajectory.size(); ++i)
+    ASSERT_EQ(second.trajectory[i][first.robot].x, first.trajectory[i][first.robot].x) << what << " sample " << i;
+}
+
+/** In each scene (scenes/NAME) and for seeds 1 to 3, the planner without knowledge plans with one thread, then with
+ * two and three: each answers with its seed, one thread's tree and path. */
+inline void expectTheTreeOfOneThreadWithMore(const std::string& planner_name, const std::vector<std::string>& scenes)
+{
+  for (const auto& name : scenes)
+  {
+    const Scene scene = loadScene(kSource + "/scenes/" + name + "/scene.yaml");
+    MotionPlanner planner(scene, reasoner());
+    for (const unsigned int seed : {1u, 2u, 3u})
+    {
+      PlanRequest request;
+      request.planner = planner_name;
+      request.use_knowledge = false;
+      request.seed = seed;
+      const auto one = planner.plan(request);
+      for (const unsigned int threads : {2u, 3u})
+      {
+        const std::string what = name + " seed " + std::to_string(seed) + ", " + std::to_string(threads) + " threads";
+        request.parameters.threads = threads;
+        const auto more = planner.plan(request);
+        EXPECT_EQ(more.seed, seed) << what;
+        expectSameAnswer(one, more, what);
+      }
+    }
+  }
 }
 
 /** Propagates from a state holding the robot at (x, y), commanding (vx, vy) for duration seconds. */

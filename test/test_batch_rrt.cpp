@@ -96,14 +96,8 @@ namespace
 void expectSameAnswerTwice(MotionPlanner& planner, const PlanRequest& request, const std::string& what)
 {
   const auto first = planner.plan(request);
-  const auto again = planner.plan(request);
-  ASSERT_TRUE(first.success) << what << ": " << first.message;
-  ASSERT_TRUE(again.success) << what << ": " << again.message;
   EXPECT_EQ(first.seed, request.seed) << what;
-  EXPECT_EQ(first.tree_states, again.tree_states) << what;
-  ASSERT_EQ(first.trajectory.size(), again.trajectory.size()) << what;
-  for (size_t i = 0; i < first.trajectory.size(); ++i)
-    ASSERT_EQ(first.trajectory[i][first.robot].x, again.trajectory[i][first.robot].x) << what << " sample " << i;
+  expectSameAnswer(first, planner.plan(request), what);
 }
 }  // namespace
 
@@ -127,6 +121,13 @@ TEST(BatchRRT, TwoThreadsGiveTheSameTreeForTheSameSeed)
                               name + (knowledge ? " knowledge" : " baseline") + " seed " + std::to_string(seed));
       }
   }
+}
+
+TEST(BatchRRT, WithoutKnowledgeAnyNumberOfThreadsGrowsTheTreeOfOne)
+{
+  // the controls do not depend on the state: each expansion's nearest state is looked up again before it is added
+  ASSERT_TRUE(odeRandomPerThread());
+  expectTheTreeOfOneThreadWithMore("RRT", {"clutter_8", "chain_2", "scale_16"});
 }
 
 TEST(BatchRRT, MoreThreadsThanCoresStillPlanTheSameTree)

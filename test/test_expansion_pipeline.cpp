@@ -53,6 +53,7 @@ struct Recorder
       for (size_t w = 0; w < worlds.size(); ++w)
         if (worlds[w].get() == &world)
           propagated_in[k] = static_cast<int>(w);
+      ++propagations[k];
     };
     s.add = [this](size_t slot) {
       added.push_back(in_slot[slot]);
@@ -76,6 +77,7 @@ struct Recorder
   std::vector<size_t> added_before_draw;
   std::vector<size_t> added;
   std::vector<int> propagated_in = std::vector<int>(1000, -1);
+  std::vector<int> propagations = std::vector<int>(1000, 0);
 };
 }  // namespace
 
@@ -184,4 +186,38 @@ TEST(ExpansionPipeline, AStepThatThrowsInAnyThreadEndsTheRunWithItsError)
     }
     EXPECT_LT(recorder.drawn, 400u) << step << ": the run went on";
   }
+}
+
+TEST(ExpansionPipeline, ARevisedExpansionIsPropagatedAgainRightBeforeItIsAdded)
+{
+  // a planner that redraws every fifth expansion when its turn to be added comes
+  const auto si = worlds(2);
+  const ExpansionPipeline pipeline(si, true);
+  Recorder recorder(si, 1, 200);
+  auto steps = recorder.steps();
+  std::vector<size_t> revised;
+  steps.revise = [&](size_t slot) {
+    revised.push_back(recorder.in_slot[slot]);
+    return recorder.in_slot[slot] % 5 == 0;
+  };
+  pipeline.run(steps, recorder.allDrawn());
+  ASSERT_EQ(recorder.added.size(), 200u);
+  EXPECT_EQ(revised, recorder.added) << "each expansion revised once, right before its addition";
+  for (size_t k = 0; k < 200; ++k)
+  {
+    EXPECT_EQ(recorder.added[k], k);
+    EXPECT_EQ(recorder.propagations[k], k % 5 == 0 ? 2 : 1) << "expansion " << k;
+    // the draws no longer follow the window: only a free slot
+    EXPECT_GE(recorder.added_before_draw[k] + pipeline.slots(), k + 1) << "draw " << k;
+  }
+}
+
+TEST(ExpansionPipeline, RevisedDrawsNeedInterchangeableWorlds)
+{
+  const auto si = worlds(2);
+  const ExpansionPipeline pipeline(si, false);
+  Recorder recorder(si, 2, 10);
+  auto steps = recorder.steps();
+  steps.revise = [](size_t) { return false; };
+  EXPECT_THROW(pipeline.run(steps, recorder.allDrawn()), std::invalid_argument);
 }

@@ -190,3 +190,62 @@ TEST(KnowledgeInstantiator, AWorldThatOnlyPropagatesGetsKappaWithoutTheClearingP
   }
   EXPECT_EQ(guiding.instantiate(chain3WithCrate2At(setup, 1.56, 1.45, 0.0))->clearing_plan.size(), 5u);
 }
+
+TEST(KnowledgeInstantiator, WorldsOfOneRequestAskTheReasonerOncePerSituation)
+{
+  // what the propagation reads of kappa is the situation's: the second world to meet it is told by the first;
+  // a guiding world asks again only for a clearing plan, which no other world is told
+  const Scene scene = loadScene(kSource + "/scenes/chain_3/scene.yaml");
+  PlanningOptions options;
+  PlanningSetup setup(scene, reasoner(), options);
+  SharedSituations shared;
+  const auto mode = KnowledgeInstantiator::Mode::Cached;
+  KnowledgeInstantiator guiding(reasoner(), scene, setup.knowledge(), mode, nullptr, true, &shared);
+  KnowledgeInstantiator first(reasoner(), scene, setup.knowledge(), mode, nullptr, false, &shared);
+  KnowledgeInstantiator second(reasoner(), scene, setup.knowledge(), mode, nullptr, false, &shared);
+  const auto occupied = chain3WithCrate2At(setup, 1.56, 1.45, 0.0);
+  auto free = occupied;
+  free[bodyIndex(scene, "car")] = {-1.0, 0.6, 0.0};
+
+  const auto asked = first.instantiate(occupied);
+  const auto told = second.instantiate(occupied);
+  EXPECT_EQ(first.statistics().reasoner_queries, 1u);
+  EXPECT_EQ(second.statistics().reasoner_queries, 0u);
+  EXPECT_EQ(told->region_valid, asked->region_valid);
+  EXPECT_EQ(told->effective_class, asked->effective_class);
+  EXPECT_EQ(told->goal_occupants, asked->goal_occupants);
+  EXPECT_EQ(guiding.instantiate(occupied)->clearing_plan.size(), 5u);  // its own question: the plan
+  EXPECT_EQ(guiding.statistics().reasoner_queries, 1u);
+
+  const auto guided = guiding.instantiate(free);
+  EXPECT_TRUE(guided->goal_occupants.empty());
+  EXPECT_EQ(second.instantiate(free)->region_valid, guided->region_valid);
+  EXPECT_EQ(second.statistics().reasoner_queries, 0u);
+  KnowledgeInstantiator later(reasoner(), scene, setup.knowledge(), mode, nullptr, true, &shared);
+  EXPECT_EQ(later.instantiate(free)->effective_class, guided->effective_class);  // no plan to ask for: told
+  EXPECT_EQ(later.statistics().reasoner_queries, 0u);
+
+  const auto moved = chain3WithCrate2At(setup, 2.6, 0.4, 0.0);  // a guiding world meets it first
+  EXPECT_FALSE(guiding.instantiate(moved)->goal_occupants.empty());
+  EXPECT_TRUE(second.instantiate(moved)->clearing_plan.empty());
+  EXPECT_EQ(second.statistics().reasoner_queries, 0u);
+}
+
+TEST(KnowledgeInstantiator, WithAGripperEachWorldAsksForItself)
+{
+  // the place regions of a situation are those of the poses its world met it at: no world is told another's
+  const Scene scene = loadScene(kSource + "/scenes/niche/scene.yaml");
+  PlanningOptions options;
+  PlanningSetup setup(scene, reasoner(), options);
+  ASSERT_TRUE(setup.knowledge().canPick());
+  SharedSituations shared;
+  const auto mode = KnowledgeInstantiator::Mode::Cached;
+  KnowledgeInstantiator first(reasoner(), scene, setup.knowledge(), mode, nullptr, false, &shared);
+  KnowledgeInstantiator second(reasoner(), scene, setup.knowledge(), mode, nullptr, false, &shared);
+  std::vector<Pose2D> poses;
+  setup.physics().poses(setup.initialState()->as<ompl::base::RealVectorStateSpace::StateType>()->values, poses);
+  first.instantiate(poses);
+  second.instantiate(poses);
+  EXPECT_EQ(first.statistics().reasoner_queries, 1u);
+  EXPECT_EQ(second.statistics().reasoner_queries, 1u);
+}

@@ -151,12 +151,14 @@ TEST(StateGuidedSST, TwoThreadsOfARequestGrowOneTreeAndAnswerWithItsSeed)
     request.seed = 3;
     request.parameters.threads = 2;
     const auto first = planner.plan(request);
-    const auto again = planner.plan(request);
-    ASSERT_TRUE(first.success) << first.message;
     EXPECT_EQ(first.seed, 3u);
-    EXPECT_EQ(first.tree_states, again.tree_states) << (knowledge ? "knowledge" : "baseline");
-    ASSERT_EQ(first.trajectory.size(), again.trajectory.size());
-    for (size_t i = 0; i < first.trajectory.size(); ++i)
-      ASSERT_EQ(first.trajectory[i][first.robot].x, again.trajectory[i][first.robot].x);
+    expectSameAnswer(first, planner.plan(request), knowledge ? "knowledge" : "baseline");
   }
+}
+
+TEST(StateGuidedSST, WithoutKnowledgeAnyNumberOfThreadsGrowsTheTreeOfOne)
+{
+  // the controls do not depend on the state: each expansion's state is selected again before it is judged
+  ASSERT_TRUE(odeRandomPerThread());
+  expectTheTreeOfOneThreadWithMore("SST", {"clutter_8", "chain_2", "weak_push"});
 }

@@ -13,11 +13,13 @@
 namespace ontological_planner::core
 {
 BatchRRT::BatchRRT(const ompl::control::SpaceInformationPtr& si,
-                   std::vector<ompl::control::SpaceInformationPtr> propagators, bool interchangeable_worlds)
+                   std::vector<ompl::control::SpaceInformationPtr> propagators, bool interchangeable_worlds,
+                   bool state_free_controls)
   : ompl::base::Planner(si, "RRT")
   , siC_(si.get())
   , propagators_(ExpansionPipeline::worldsOf(si, std::move(propagators), "BatchRRT"))
   , interchangeable_worlds_(interchangeable_worlds)
+  , state_free_controls_(state_free_controls)
 {
   specs_.approximateSolutions = true;
   declareParam<double>("goal_bias", this, &BatchRRT::setGoalBias, &BatchRRT::getGoalBias, "0.:.05:1.");
@@ -61,17 +63,37 @@ void BatchRRT::freeMemory()
   }
 }
 
-void BatchRRT::draw(Expansion& e, ompl::base::State* target, ompl::base::GoalSampleableRegion* goal)
+void BatchRRT::draw(Expansion& e, ompl::base::GoalSampleableRegion* goal)
 {
   if (goal && rng_.uniform01() < goal_bias_ && goal->canSample())
-    goal->sampleGoal(target);
+    goal->sampleGoal(e.target);
   else
-    sampler_->sampleUniform(target);
+    sampler_->sampleUniform(e.target);
   Motion probe;
-  probe.state = target;
+  probe.state = e.target;
   e.nearest = nn_->nearest(&probe);
   control_sampler_->sampleNext(e.control, e.nearest->control, e.nearest->state);
   e.steps = control_sampler_->sampleStepCount(siC_->getMinControlDuration(), siC_->getMaxControlDuration());
+}
+
+bool BatchRRT::reviseNearest(Expansion& e, const std::vector<Motion*>& added)
+{
+  const double distance = si_->distance(e.nearest->state, e.target);
+  bool as_near = false;
+  for (size_t m = e.drawn_after; m < added.size() && !as_near; ++m)
+    as_near = si_->distance(added[m]->state, e.target) <= distance;
+  if (!as_near)
+    return false;
+  Motion probe;
+  probe.state = e.target;
+  Motion* nearest = nn_->nearest(&probe);
+  if (nearest == e.nearest)
+    return false;
+  e.nearest = nearest;
+  for (auto* state : e.states)
+    si_->freeState(state);
+  e.states.clear();
+  return true;
 }
 
 void BatchRRT::propagate(Expansion& e, const ompl::control::SpaceInformation& propagator) const
@@ -91,11 +113,12 @@ void BatchRRT::propagate(Expansion& e, const ompl::control::SpaceInformation& pr
   }
 }
 
-bool BatchRRT::add(Expansion& e, ompl::base::Goal& goal, Motion*& solution, Motion*& closest, double& closest_distance)
+bool BatchRRT::add(Expansion& e, ompl::base::Goal& goal, Motion*& solution, Motion*& closest, double& closest_distance,
+                   std::vector<Motion*>& added)
 {
-  const bool added = e.valid_steps >= siC_->getMinControlDuration();
+  const bool valid = e.valid_steps >= siC_->getMinControlDuration();
   // one motion per kept state: the propagation's end, or with intermediate states every valid step's
-  const size_t kept = !added ? 0 : intermediate_states_ ? e.valid_steps : 1;
+  const size_t kept = !valid ? 0 : intermediate_states_ ? e.valid_steps : 1;
   bool solved = false;
   Motion* parent = e.nearest;
   size_t s = 0;
@@ -109,6 +132,7 @@ bool BatchRRT::add(Expansion& e, ompl::base::Goal& goal, Motion*& solution, Moti
     motion->parent = parent;
     parent = motion;
     nn_->add(motion);
+    added.push_back(motion);
     double distance = 0.0;
     solved = goal.isSatisfied(motion->state, &distance);
     if (solved)
@@ -154,16 +178,29 @@ ompl::base::PlannerStatus BatchRRT::solve(const ompl::base::PlannerTerminationCo
   const ExpansionPipeline pipeline(propagators_, interchangeable_worlds_);
   std::vector<Expansion> slots(pipeline.slots());
   for (auto& e : slots)
+  {
     e.control = siC_->allocControl();
-  ompl::base::State* target = si_->allocState();
+    e.target = si_->allocState();
+  }
   Motion* solution = nullptr;
   Motion* closest = nullptr;
   double closest_distance = std::numeric_limits<double>::infinity();
+  std::vector<Motion*> added;  // the motions the expansions added, in order
+  size_t revised = 0;
   ExpansionPipeline::Steps steps;
   steps.window = [&] { return pipeline.window(nn_->size()); };
-  steps.draw = [&](size_t i) { draw(slots[i], target, goal_s); };
+  steps.draw = [&](size_t i) {
+    draw(slots[i], goal_s);
+    slots[i].drawn_after = added.size();
+  };
   steps.propagate = [&](size_t i, const ompl::control::SpaceInformation& world) { propagate(slots[i], world); };
-  steps.add = [&](size_t i) { return add(slots[i], *goal, solution, closest, closest_distance); };
+  steps.add = [&](size_t i) { return add(slots[i], *goal, solution, closest, closest_distance, added); };
+  if (state_free_controls_ && pipeline.worlds() > 1)
+    steps.revise = [&](size_t i) {
+      const bool again = reviseNearest(slots[i], added);
+      revised += again ? 1 : 0;
+      return again;
+    };
   pipeline.run(steps, ptc);
   for (auto& e : slots)  // expansions after the solution
   {
@@ -172,8 +209,10 @@ ompl::base::PlannerStatus BatchRRT::solve(const ompl::base::PlannerTerminationCo
     e.states.clear();
   }
   for (auto& e : slots)
+  {
     siC_->freeControl(e.control);
-  si_->freeState(target);
+    si_->freeState(e.target);
+  }
 
   const bool approximate = solution == nullptr;
   Motion* end = approximate ? closest : solution;
@@ -182,7 +221,8 @@ ompl::base::PlannerStatus BatchRRT::solve(const ompl::base::PlannerTerminationCo
   last_goal_motion_ = end;
   const auto path = control_tree::pathTo(std::static_pointer_cast<ompl::control::SpaceInformation>(si_), end);
   pdef_->addSolutionPath(path, approximate, closest_distance, getName());
-  OMPL_INFORM("%s: Created %u states", getName().c_str(), nn_->size());
+  OMPL_INFORM("%s: Created %u states (%zu expansions propagated again from a nearer state)", getName().c_str(),
+              nn_->size(), revised);
   return {true, approximate};
 }
 

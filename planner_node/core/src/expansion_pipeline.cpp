@@ -56,7 +56,7 @@ public:
     if (failure_)
       std::rethrow_exception(failure_);
     for (; !reached_ && added_ < drawn_; ++added_)  // the expansions in flight when ptc stopped the draws
-      reached_ = steps_.add(added_ % slots_);
+      reached_ = revisedAndAdded(added_ % slots_, *worlds_.front());
   }
 
 private:
@@ -98,7 +98,7 @@ private:
           pause(spins);
           lock.lock();
         }
-        if (stopping_ || !addUpTo(drawn_))
+        if (stopping_ || !addUpTo(drawn_, world))
           return;
         if (ptc_)
         {
@@ -123,23 +123,43 @@ private:
     }
   }
 
-  /** Adds, in order, the expansions the draw of expansion k follows; false when the run is to stop. Holds the
-   * order lock; waits for expansions other threads still propagate. */
-  bool addUpTo(size_t k)
+  /** Adds a propagated slot's expansion, propagated again in world first if the planner revises its draw; true
+   * when it reaches the goal. Under the order lock (or after the threads). */
+  bool revisedAndAdded(size_t slot, const ompl::control::SpaceInformation& world)
   {
-    const size_t window = std::clamp<size_t>(steps_.window(), 1, slots_);
-    for (; added_ + window <= k; ++added_)
+    if (steps_.revise && steps_.revise(slot))
+      steps_.propagate(slot, world);
+    return steps_.add(slot);
+  }
+
+  /** Adds, in order, the expansions the draw of expansion k follows; false when the run is to stop. Holds the
+   * order lock; waits for expansions other threads still propagate; an expansion whose draw the planner revises
+   * is propagated again in world. */
+  bool addUpTo(size_t k, const ompl::control::SpaceInformation& world)
+  {
+    // with revised draws the tree does not depend on when a draw happens: every propagated expansion is added
+    // as soon as those before it are, and a draw waits for a free slot only
+    const bool revised = static_cast<bool>(steps_.revise);
+    const size_t window = revised ? slots_ : std::clamp<size_t>(steps_.window(), 1, slots_);
+    for (; added_ < k; ++added_)
     {
       const size_t slot = added_ % slots_;
+      const bool needed = added_ + window <= k;
       int state = kInFlight;
       for (unsigned int spins = 0; (state = slot_states_[slot].load(std::memory_order_acquire)) == kInFlight;)
+      {
+        if (!needed)
+          return true;
         pause(spins);
+      }
+      if (!needed && !revised)
+        return true;
       if (state == kFailed)
       {
         stopping_ = true;
         return false;
       }
-      if (steps_.add(slot))
+      if (revisedAndAdded(slot, world))
       {
         ++added_;
         reached_ = true;
@@ -207,6 +227,8 @@ size_t ExpansionPipeline::slots() const { return worlds() == 1 ? 1 : worlds() * 
 
 void ExpansionPipeline::run(const Steps& steps, const ompl::base::PlannerTerminationCondition& ptc) const
 {
+  if (steps.revise && !interchangeable_worlds_)  // expansion k is world k mod n's: the adding thread's is another
+    throw std::invalid_argument("ExpansionPipeline: revised draws need interchangeable worlds");
   Pipeline(steps, ptc, worlds_, interchangeable_worlds_, slots()).run();
 }
 

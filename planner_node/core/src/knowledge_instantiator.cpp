@@ -5,14 +5,41 @@
 
 namespace ontological_planner::core
 {
+std::shared_ptr<const InstantiatedKnowledge> SharedSituations::find(const std::string& situation) const
+{
+  const std::lock_guard<std::mutex> lock(mutex_);
+  const auto known = kappa_.find(situation);
+  return known == kappa_.end() ? nullptr : known->second;
+}
+
+void SharedSituations::share(const std::string& situation, const InstantiatedKnowledge& kappa)
+{
+  auto without_plan = std::make_shared<InstantiatedKnowledge>(kappa);
+  without_plan->clearing_plan.clear();
+  const std::lock_guard<std::mutex> lock(mutex_);
+  kappa_.emplace(situation, std::move(without_plan));
+}
+
+KnowledgeInstantiator::Statistics& KnowledgeInstantiator::Statistics::operator+=(const Statistics& other)
+{
+  instantiations += other.instantiations;
+  reasoner_queries += other.reasoner_queries;
+  cache_hits += other.cache_hits;
+  mismatches += other.mismatches;
+  seconds += other.seconds;
+  return *this;
+}
+
 KnowledgeInstantiator::KnowledgeInstantiator(Reasoner& reasoner, const Scene& scene, const AbstractKnowledge& knowledge,
-                                             Mode mode, std::mutex* reasoner_lock, bool clearing_plans)
+                                             Mode mode, std::mutex* reasoner_lock, bool clearing_plans,
+                                             SharedSituations* shared)
   : reasoner_(reasoner)
   , scene_(scene)
   , knowledge_(knowledge)
   , mode_(mode)
   , reasoner_lock_(reasoner_lock)
   , clearing_plans_(clearing_plans)
+  , shared_(mode == Mode::Cached && !knowledge.canPick() ? shared : nullptr)
 {
   for (const auto& body : scene.bodies)
     body_boxes_local_.push_back(body.footprint());
@@ -99,7 +126,16 @@ std::shared_ptr<const InstantiatedKnowledge> KnowledgeInstantiator::instantiate(
     }
     return cached.kappa;
   }
+  if (hit == cache_.end())
+    if (auto known = sharedAnswer(key))
+    {
+      ++statistics_.cache_hits;
+      cache_[key].kappa = known;
+      return known;
+    }
   auto answer = askReasoner(poses, held, plan_missing);
+  if (shared_)
+    shared_->share(key, *answer);
   if (hit != cache_.end())
   {
     ++statistics_.cache_hits;
@@ -114,6 +150,14 @@ std::shared_ptr<const InstantiatedKnowledge> KnowledgeInstantiator::instantiate(
   if (plan_missing)
     cached.unplanned_at.push_back(poses);
   return answer;
+}
+
+std::shared_ptr<const InstantiatedKnowledge> KnowledgeInstantiator::sharedAnswer(const std::string& situation) const
+{
+  if (!shared_)
+    return nullptr;
+  auto known = shared_->find(situation);
+  return known && (!clearing_plans_ || known->goal_occupants.empty()) ? known : nullptr;
 }
 
 bool KnowledgeInstantiator::replanAt(const CachedSituation& cached, const std::vector<Pose2D>& poses) const

@@ -87,17 +87,17 @@ bool growsOneTree(const std::string& planner, const std::string& parallel_mode)
 ompl::base::PlannerPtr createPlanner(const std::string& name, const ompl::control::SpaceInformationPtr& si,
                                      const PlannerParameters& p,
                                      const std::vector<ompl::control::SpaceInformationPtr>& propagators,
-                                     bool interchangeable_worlds)
+                                     bool interchangeable_worlds, bool state_free_controls)
 {
   ompl::base::PlannerPtr planner;
   if (name == "KPIECE1")
     planner = withGoalBias<BatchKPIECE1>(si, p.goal_bias, propagators, interchangeable_worlds);
   else if (name == "RRT")
-    planner = withGoalBias<BatchRRT>(si, p.goal_bias, propagators, interchangeable_worlds);
+    planner = withGoalBias<BatchRRT>(si, p.goal_bias, propagators, interchangeable_worlds, state_free_controls);
   else if (name == "PDST")
     planner = withGoalBias<ompl::control::PDST>(si, p.goal_bias);
   else if (name == "SST")
-    planner = withGoalBias<StateGuidedSST>(si, p.goal_bias, propagators, interchangeable_worlds);
+    planner = withGoalBias<StateGuidedSST>(si, p.goal_bias, propagators, interchangeable_worlds, state_free_controls);
   else if (name == "EST")
     planner = withGoalBias<ompl::control::EST>(si, p.goal_bias);
   else
@@ -175,8 +175,11 @@ PlanResult MotionPlanner::plan(const PlanRequest& request)
   {
     seedOmpl(request.seed);
     const AbstractKnowledge knowledge = formulateOntology(reasoner_, scene_);  // lines 1-2
-    const PlanningOptions options = optionsOf(request);
     const unsigned int threads = request.parameters.threads;
+    SharedSituations situations;  // what the request's worlds have been told, each situation asked once
+    PlanningOptions options = optionsOf(request);
+    if (threads > 1)
+      options.shared_situations = &situations;
     std::vector<std::unique_ptr<PlanningSetup>> setups;
     setups.push_back(std::make_unique<PlanningSetup>(scene_, reasoner_, options, knowledge));
     describeStart(*setups.front(), result);
@@ -227,6 +230,9 @@ PlanResult MotionPlanner::plan(const PlanRequest& request)
     race(0);
     for (auto& thread : others)
       thread.join();
+    for (auto& worker : workers)  // the traffic of the worlds that propagated the one tree
+      if (worker->instantiator())
+        results.front().knowledge += worker->instantiator()->statistics();
     // the winner, else the first instance that found an exact solution (rejected), else the first
     size_t answer = 0;
     if (winner >= 0)
@@ -387,7 +393,8 @@ void MotionPlanner::setUpInstance(PlanningSetup& setup, const PlanRequest& reque
   // gripper, what a world propagates may depend on what it propagated before
   const bool interchangeable = !setup.instantiator() || !setup.knowledge().canPick();
   setUpPlanningProblem(setup, request, [&](const ompl::control::SpaceInformationPtr& si) {
-    return createPlanner(request.planner, si, request.parameters, propagators, interchangeable);
+    // without knowledge the controls are OMPL's uniform samples, whatever the state (setUpPlanningProblem)
+    return createPlanner(request.planner, si, request.parameters, propagators, interchangeable, !setup.instantiator());
   });
   allocateSamplers(setup.simpleSetup());
 }

@@ -24,7 +24,8 @@ PlanningSetup::PlanningSetup(const Scene& scene, Reasoner& reasoner, const Plann
   if (options.use_knowledge)
   {
     instantiator_ = std::make_unique<KnowledgeInstantiator>(reasoner, scene, knowledge_, options.knowledge_mode,
-                                                            options.reasoner_lock, !options.propagation_only);
+                                                            options.reasoner_lock, !options.propagation_only,
+                                                            options.shared_situations);
     std::vector<Pose2D> poses;
     physics_->poses(physics_->initialState().data(), poses);
     const auto kappa = instantiator_->instantiate(poses);

@@ -14,11 +14,12 @@ namespace ontological_planner::core
 {
 StateGuidedSST::StateGuidedSST(const ompl::control::SpaceInformationPtr& si,
                                std::vector<ompl::control::SpaceInformationPtr> propagators,
-                               bool interchangeable_worlds)
+                               bool interchangeable_worlds, bool state_free_controls)
   : ompl::base::Planner(si, "SST")
   , siC_(si.get())
   , propagators_(ExpansionPipeline::worldsOf(si, std::move(propagators), "StateGuidedSST"))
   , interchangeable_worlds_(interchangeable_worlds)
+  , state_free_controls_(state_free_controls)
 {
   specs_.approximateSolutions = true;
   specs_.optimizingPaths = true;
@@ -149,16 +150,30 @@ void StateGuidedSST::retire(Motion* motion)
   }
 }
 
-void StateGuidedSST::draw(Expansion& e, ompl::base::State* target, ompl::base::GoalSampleableRegion* goal)
+void StateGuidedSST::draw(Expansion& e, ompl::base::GoalSampleableRegion* goal)
 {
   if (goal && rng_.uniform01() < goal_bias_ && goal->canSample())
-    goal->sampleGoal(target);
+    goal->sampleGoal(e.target);
   else
-    sampler_->sampleUniform(target);
-  e.from = selectNode(target);
+    sampler_->sampleUniform(e.target);
+  e.from = selectNode(e.target);
   ++e.from->children;
   control_sampler_->sample(e.control, e.from->state);
   e.steps = control_sampler_->sampleStepCount(siC_->getMinControlDuration(), siC_->getMaxControlDuration());
+}
+
+bool StateGuidedSST::reviseSelection(Expansion& e)
+{
+  Motion* selected = selectNode(e.target);
+  if (selected == e.from)
+    return false;
+  Motion* drawn = e.from;
+  e.from = selected;
+  ++selected->children;
+  --drawn->children;
+  if (drawn->inactive)
+    retire(drawn);
+  return true;
 }
 
 bool StateGuidedSST::add(Expansion& e, ompl::base::Goal& goal, Progress& progress)
@@ -234,25 +249,41 @@ ompl::base::PlannerStatus StateGuidedSST::solve(const ompl::base::PlannerTermina
   {
     e.control = siC_->allocControl();
     e.end = si_->allocState();
+    e.target = si_->allocState();
   }
-  ompl::base::State* target = si_->allocState();
   Progress progress;
   progress.solution_cost = objective_->infiniteCost();
+  size_t judged = 0;
+  size_t revised = 0;
   ExpansionPipeline::Steps steps;
   steps.window = [&] { return pipeline.window(nn_->size()); };
-  steps.draw = [&](size_t i) { draw(slots[i], target, goal_s); };
+  steps.draw = [&](size_t i) {
+    draw(slots[i], goal_s);
+    slots[i].drawn_after = judged;
+  };
   steps.propagate = [&](size_t i, const ompl::control::SpaceInformation& world) {
     Expansion& e = slots[i];
     e.valid_steps = world.propagateWhileValid(e.from->state, e.control, static_cast<int>(e.steps), e.end);
   };
-  steps.add = [&](size_t i) { return add(slots[i], *goal, progress); };
+  steps.add = [&](size_t i) {
+    ++judged;
+    return add(slots[i], *goal, progress);
+  };
+  if (state_free_controls_ && pipeline.worlds() > 1)
+    steps.revise = [&](size_t i) {
+      const bool again = slots[i].drawn_after < judged && reviseSelection(slots[i]);
+      revised += again ? 1 : 0;
+      return again;
+    };
   pipeline.run(steps, ptc);
   for (auto& e : slots)
   {
     siC_->freeControl(e.control);
     si_->freeState(e.end);
+    si_->freeState(e.target);
   }
-  si_->freeState(target);
+  OMPL_INFORM("%s: Created %u states (%zu expansions propagated again from another state)", getName().c_str(),
+              nn_->size(), revised);
 
   const auto& solution = progress.solution;
   const auto& approximation = progress.approximation;

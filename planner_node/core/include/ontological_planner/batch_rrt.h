@@ -21,16 +21,20 @@ namespace ontological_planner::core
  * own while the others draw and add theirs; the valid ones join the tree in the order drawn, the run stopping at
  * the first that reaches the goal. A draw follows the addition of the expansion a window before it (the
  * pipeline's), so neither the draws nor what a propagation gives depend on the threads' timing: the same seed and
- * number of propagators give the same tree.
+ * number of propagators give the same tree. Where the controls it samples do not depend on the state they start
+ * from (no knowledge), it grows the very tree of one thread: right before an expansion is added its nearest state
+ * is looked up again if a state added since its draw is as near to its target, and where that gives another
+ * state the expansion is propagated again from it (its target, control and duration stay those drawn).
  */
 class BatchRRT : public ompl::base::Planner
 {
 public:
   /** \brief propagators: the SpaceInformation of each thread's world (none: si's own world, one thread);
-   * interchangeable worlds: a propagation gives the same in any of them (ExpansionPipeline).
-   * \throws std::invalid_argument for a propagator over another state space. */
+   * interchangeable worlds: a propagation gives the same in any of them (ExpansionPipeline); state_free_controls:
+   * si's control sampler ignores the state it samples from, so the tree of one thread can be grown (needs
+   * interchangeable worlds). \throws std::invalid_argument for a propagator over another state space. */
   BatchRRT(const ompl::control::SpaceInformationPtr& si, std::vector<ompl::control::SpaceInformationPtr> propagators,
-           bool interchangeable_worlds);
+           bool interchangeable_worlds, bool state_free_controls = false);
   ~BatchRRT() override;
 
   ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
@@ -53,9 +57,11 @@ private:
     Motion* parent{nullptr};
   };
 
-  /** One drawn expansion: from nearest with control for steps; what propagation made of it. */
+  /** One drawn expansion: towards target from nearest with control for steps; what propagation made of it. */
   struct Expansion
   {
+    ompl::base::State* target{nullptr};
+    size_t drawn_after{0};  ///< how many motions the expansions before had added to the tree when it was drawn
     Motion* nearest{nullptr};
     ompl::control::Control* control{nullptr};
     unsigned int steps{0};
@@ -64,11 +70,15 @@ private:
   };
 
   /** Draws expansion e from the tree as it stands. */
-  void draw(Expansion& e, ompl::base::State* target, ompl::base::GoalSampleableRegion* goal);
+  void draw(Expansion& e, ompl::base::GoalSampleableRegion* goal);
+  /** Looks e's nearest state up again where a motion added since its draw (added: in order) is as near to its
+   * target; true when that gives another one (e's propagation is dropped). */
+  bool reviseNearest(Expansion& e, const std::vector<Motion*>& added);
   /** Propagates e in the world of propagator (any thread). */
   void propagate(Expansion& e, const ompl::control::SpaceInformation& propagator) const;
-  /** Adds e's valid states to the tree; the goal distance of the last; true when it satisfies the goal. */
-  bool add(Expansion& e, ompl::base::Goal& goal, Motion*& solution, Motion*& closest, double& closest_distance);
+  /** Adds e's valid states to the tree (and to added); the goal distance of the last; true when it satisfies the goal. */
+  bool add(Expansion& e, ompl::base::Goal& goal, Motion*& solution, Motion*& closest, double& closest_distance,
+           std::vector<Motion*>& added);
   void freeMemory();
 
   const ompl::control::SpaceInformation* siC_;
@@ -79,6 +89,7 @@ private:
   ompl::RNG rng_;
   double goal_bias_{0.05};
   bool interchangeable_worlds_;
+  bool state_free_controls_;
   bool intermediate_states_{false};
   Motion* last_goal_motion_{nullptr};
 };

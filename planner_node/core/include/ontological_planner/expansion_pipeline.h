@@ -25,6 +25,13 @@ namespace ontological_planner::core
  * expansions before k - w + 1, whatever the threads' timing. With interchangeable worlds (a propagation gives the
  * same in any of them) any thread propagates any expansion; otherwise expansion k is world k mod n's. Either way
  * the same draws give the same tree. With one world it is the planner's plain loop: draw, propagate, add.
+ *
+ * A planner whose draws take their random part whatever the tree holds (RRT without knowledge: target, control,
+ * duration) can grow exactly the tree of its plain loop: its revise step, right before an addition, redraws the
+ * part that depends on the tree (RRT: the nearest state) from the tree as the plain loop would have seen it, and
+ * where that changed the expansion is propagated again. Since the tree then does not depend on what a draw saw,
+ * the window gives way to eagerness: each propagated expansion is added as soon as those before it are, and a
+ * draw waits for a free slot only.
  */
 class ExpansionPipeline
 {
@@ -39,6 +46,9 @@ public:
     std::function<void(size_t slot)> draw;  ///< draws the next expansion into a slot
     std::function<void(size_t slot, const ompl::control::SpaceInformation& world)> propagate;  ///< any thread
     std::function<bool(size_t slot)> add;  ///< adds a slot's expansion to the tree; true: the goal is reached
+    /// optional, right before add: the planner redraws what the additions since the draw change of it; true: the
+    /// redrawn expansion is propagated again (by the adding thread, in its world) before it is added
+    std::function<bool(size_t slot)> revise;
   };
 
   /** \throws std::invalid_argument without a world. */
@@ -65,7 +75,7 @@ public:
    * \brief Draws, propagates and adds expansions until ptc holds before a draw or add reaches the goal; returns
    * when every thread is done. After ptc the expansions in flight are added too (in order, until the goal);
    * after the goal they are not. The first exception a step throws in any thread is thrown again, once all have
-   * stopped.
+   * stopped. \throws std::invalid_argument for a revise step over worlds that are not interchangeable.
    */
   void run(const Steps& steps, const ompl::base::PlannerTerminationCondition& ptc) const;
 

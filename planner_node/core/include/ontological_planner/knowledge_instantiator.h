@@ -12,6 +12,27 @@
 namespace ontological_planner::core
 {
 /**
+ * \brief kappa of each situation as the first world to meet it was told, for the worlds of one request's threads.
+ *
+ * What the propagation reads of kappa (rules 4 to 6: region validity, effective classes, goal occupants) is
+ * determined by the situation key alone without a gripper (KnowledgeInstantiator), so the worlds planning one
+ * tree, or racing, need to ask the reasoner once per situation, not once each. Kept without clearing plans:
+ * a plan depends on the poses it was asked at, and each instantiator that guides asks its own. Thread-safe.
+ */
+class SharedSituations
+{
+public:
+  /** \brief The situation's kappa (no clearing plan), nullptr when no world has asked for it yet. */
+  std::shared_ptr<const InstantiatedKnowledge> find(const std::string& situation) const;
+  /** \brief Keeps kappa without its clearing plan for the situation, unless a world told it first. */
+  void share(const std::string& situation, const InstantiatedKnowledge& kappa);
+
+private:
+  mutable std::mutex mutex_;
+  std::unordered_map<std::string, std::shared_ptr<const InstantiatedKnowledge>> kappa_;
+};
+
+/**
  * \brief xi: computes the instantiated knowledge kappa of a world state by asking the reasoner.
  *
  * A reasoner round trip per propagation step would dominate planning, so answers are cached by the
@@ -48,14 +69,18 @@ public:
     size_t cache_hits{0};
     size_t mismatches{0};
     double seconds{0.0};  ///< wall time spent in instantiate (situation, cache, reasoner)
+    Statistics& operator+=(const Statistics& other);
   };
 
   /** reasoner_lock, when given, is held while the reasoner is asked (it holds one world): instantiators of
    *  planners racing in threads share it, and the reasoner with it. Without clearing_plans kappa holds no
    *  clearing plan (the guidance's alone; a world that only propagates for another's planner reads none) and
-   *  the reasoner is not asked for one, its dearest answer. */
+   *  the reasoner is not asked for one, its dearest answer. shared, when given (Cached mode, no gripper: the
+   *  place regions depend on the poses), holds the situations other worlds have met: a situation found there is
+   *  not asked again unless its clearing plan is needed (a body occupies the goal and clearing_plans). */
   KnowledgeInstantiator(Reasoner& reasoner, const Scene& scene, const AbstractKnowledge& knowledge, Mode mode,
-                        std::mutex* reasoner_lock = nullptr, bool clearing_plans = true);
+                        std::mutex* reasoner_lock = nullptr, bool clearing_plans = true,
+                        SharedSituations* shared = nullptr);
 
   /** \brief kappa for bodies at poses (indexed as Scene::bodies), the robot holding held. */
   std::shared_ptr<const InstantiatedKnowledge> instantiate(const std::vector<Pose2D>& poses,
@@ -79,6 +104,8 @@ private:
     std::vector<std::vector<Pose2D>> unplanned_at;
   };
 
+  /** kappa of poses from another world, nullptr unless shared_ has it and this instantiator needs no plan of it. */
+  std::shared_ptr<const InstantiatedKnowledge> sharedAnswer(const std::string& situation) const;
   /** kappa of poses from the reasoner; plan_missing says that a body occupies the goal and no plan clears it. */
   std::shared_ptr<InstantiatedKnowledge> askReasoner(const std::vector<Pose2D>& poses, std::optional<size_t> held,
                                                      bool& plan_missing);
@@ -95,6 +122,7 @@ private:
   Mode mode_;
   std::mutex* reasoner_lock_;
   bool clearing_plans_;
+  SharedSituations* shared_;
   std::vector<PlanarBox> body_boxes_local_;  ///< bounding box of each body in its own frame
   mutable std::vector<Pose2D> box_poses_;    ///< the pose each of world_boxes_ was computed for
   mutable std::vector<PlanarBox> world_boxes_;  ///< each body's box at box_poses_: bodies at rest keep theirs

@@ -93,7 +93,8 @@ struct PlanResult
   std::vector<double> times;                      ///< time of each trajectory sample
   std::vector<std::vector<Pose2D>> trajectory;    ///< poses of all bodies (Scene::bodies order) per sample
   std::vector<std::pair<Pose2D, Pose2D>> tree;    ///< robot positions of each tree edge
-  KnowledgeInstantiator::Statistics knowledge;    ///< reasoner traffic while planning (zeros in the baseline)
+  /// reasoner traffic of the answer's planner and of the worlds that propagated its tree (zeros in the baseline)
+  KnowledgeInstantiator::Statistics knowledge;
   double goal_radius{0.0};                        ///< of the goal region (K)
   std::vector<StartRegion> start_regions;         ///< the manipulation regions at the start (both modes)
   std::vector<StartRegion> start_grasp_regions;   ///< the grasp regions at the start (a robot with a gripper)
@@ -125,14 +126,16 @@ bool growsOneTree(const std::string& planner, const std::string& parallel_mode);
 
 /**
  * \brief Creates a planner by name with its parameters (goal_bias, then ompl_parameters through its ParamSet).
- * KPIECE1 is BatchKPIECE1 and RRT BatchRRT, propagating in each of propagators at once (none: in si's world
- * alone), whose worlds are interchangeable when a propagation gives the same in each.
+ * KPIECE1 is BatchKPIECE1, RRT BatchRRT and SST StateGuidedSST, propagating in each of propagators at once (none:
+ * in si's world alone), whose worlds are interchangeable when a propagation gives the same in each;
+ * state_free_controls: si's controls are sampled whatever the state (no knowledge), so RRT and SST grow the tree of
+ * one thread with any number.
  * \throws std::invalid_argument for an unknown planner, an unknown OMPL parameter or a value it refuses.
  */
 ompl::base::PlannerPtr createPlanner(const std::string& name, const ompl::control::SpaceInformationPtr& si,
                                      const PlannerParameters& parameters,
                                      const std::vector<ompl::control::SpaceInformationPtr>& propagators = {},
-                                     bool interchangeable_worlds = false);
+                                     bool interchangeable_worlds = false, bool state_free_controls = false);
 
 /** \brief Makes the planner of a problem, once its goal and controls are set. */
 using PlannerFactory = std::function<ompl::base::PlannerPtr(const ompl::control::SpaceInformationPtr&)>;

@@ -49,6 +49,8 @@ struct PlanningOptions
   KnowledgeInstantiator::Mode knowledge_mode{KnowledgeInstantiator::Mode::Cached};
   PlannerParameters parameters;
   std::mutex* reasoner_lock{nullptr};  ///< shared by setups planning at once over one reasoner (KnowledgeInstantiator)
+  /// shared by setups planning one request at once: the situations their worlds have met (KnowledgeInstantiator)
+  SharedSituations* shared_situations{nullptr};
   /// the setup's world propagates for another setup's planner (a thread of one tree): kappa without clearing plans
   bool propagation_only{false};
 };

@@ -33,7 +33,10 @@ namespace ontological_planner::core
  * next expansion (target, selection, control, duration), propagates it in its world while the others draw and
  * add, and the motions are judged against the witnesses and join the tree in the order drawn (ExpansionPipeline:
  * the same seed and number of propagators give the same tree). A state an expansion in flight starts from
- * counts as one of its children until the expansion is added, so it is not removed meanwhile.
+ * counts as one of its children until the expansion is added, so it is not removed meanwhile. Where the controls
+ * do not depend on the state (no knowledge) it grows the very tree of one thread: right before an expansion is
+ * judged its state is selected again if motions joined the tree since its draw, and where that gives another state
+ * the expansion is propagated again from it (its target, control and duration stay those drawn).
  */
 class StateGuidedSST : public ompl::base::Planner
 {
@@ -43,7 +46,7 @@ public:
    * \throws std::invalid_argument for a propagator over another state space. */
   explicit StateGuidedSST(const ompl::control::SpaceInformationPtr& si,
                           std::vector<ompl::control::SpaceInformationPtr> propagators = {},
-                          bool interchangeable_worlds = true);
+                          bool interchangeable_worlds = true, bool state_free_controls = false);
   ~StateGuidedSST() override;
 
   ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
@@ -80,6 +83,8 @@ private:
   /** One drawn expansion: from a tree state with control for steps; what propagation made of it. */
   struct Expansion
   {
+    ompl::base::State* target{nullptr};
+    size_t drawn_after{0};  ///< how many expansions had been judged when it was drawn
     Motion* from{nullptr};
     ompl::control::Control* control{nullptr};
     unsigned int steps{0};
@@ -97,7 +102,10 @@ private:
   };
 
   /** Draws e from the tree as it stands; e.from counts it as a child until add(). */
-  void draw(Expansion& e, ompl::base::State* target, ompl::base::GoalSampleableRegion* goal);
+  void draw(Expansion& e, ompl::base::GoalSampleableRegion* goal);
+  /** Selects e's state again from the tree as it stands; true when that gives another one (e's child count moves
+   * to it, and the state drawn is removed if it has turned an inactive leaf). */
+  bool reviseSelection(Expansion& e);
   /** Judges e's motion against the witnesses and adds it; true when the search is over (the cost satisfied). */
   bool add(Expansion& e, ompl::base::Goal& goal, Progress& progress);
   Motion* selectNode(const ompl::base::State* target) const;
@@ -112,6 +120,7 @@ private:
   const ompl::control::SpaceInformation* siC_;
   std::vector<ompl::control::SpaceInformationPtr> propagators_;
   bool interchangeable_worlds_;
+  bool state_free_controls_;
   ompl::base::StateSamplerPtr sampler_;
   ompl::control::ControlSamplerPtr control_sampler_;
   std::shared_ptr<ompl::NearestNeighbors<Motion*>> nn_;         ///< the active and inactive tree states
