@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """CI smoke run of the benchmark suite: one scene, one planner, two seeds, short limit. Checks that the OMPL
-benchmark log is written and that ompl_benchmark_statistics turns it into its database with every run and
-the knowledge fields. Writes a JUnit report to the path given as first argument."""
+benchmark log is written, and the database in ompl_benchmark_statistics' schema with every run and the
+knowledge fields. Writes a JUnit report to the path given as first argument."""
 import os
 import shutil
 import sqlite3
@@ -30,8 +30,9 @@ class BenchmarkSmoke(unittest.TestCase):
     def test_suite_exits_cleanly(self):
         self.assertEqual(self.suite.returncode, 0, self.suite.stderr)
 
-    def test_ompl_log_is_parsed_into_the_database(self):
-        self.assertTrue(os.path.exists(os.path.join(self.out, "paper_room.log")))
+    def test_ompl_log_and_database_hold_every_run(self):
+        with open(os.path.join(self.out, "paper_room.log")) as log:
+            self.assertEqual(log.read().count("\n.\n"), 2, "a block per planner configuration")
         database = sqlite3.connect(os.path.join(self.out, "benchmark.db"))
         planners = sorted(n for (n,) in database.execute("SELECT name FROM plannerConfigs"))
         self.assertEqual(planners, ["control_KPIECE1_baseline", "control_KPIECE1_knowledge"])
@@ -41,6 +42,8 @@ class BenchmarkSmoke(unittest.TestCase):
         for name, time, solved, queries in rows:
             self.assertGreater(time, 0.0)
             self.assertEqual(queries > 0, name.endswith("knowledge"), name)
+        (experiment, runcount), = database.execute("SELECT name, runcount FROM experiments").fetchall()
+        self.assertEqual((experiment, runcount), ("paper_room", 2))
 
     def test_summary_lists_the_scene(self):
         with open(os.path.join(self.out, "summary.md")) as f:
