@@ -6,14 +6,18 @@
 #include "ontological_planner/planning_setup.h"
 #include "ontological_planner/prolog_reasoner.h"
 
+#include <ompl/base/PlannerData.h>
 #include <ompl/control/PlannerData.h>
+#include <ompl/util/Console.h>
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -88,6 +92,24 @@ inline void expectSameAnswer(const PlanResult& first, const PlanResult& second, 
     ASSERT_EQ(second.trajectory[i][first.robot].x, first.trajectory[i][first.robot].x) << what << " sample " << i;
 }
 
+/** With knowledge and without, two threads of a request for the planner over scene answer with its seed, the same
+ * tree and path twice. */
+inline void expectTwoThreadsAnswerTheSameTwice(const Scene& scene, const std::string& planner_name, unsigned int seed)
+{
+  MotionPlanner planner(scene, reasoner());
+  for (const bool knowledge : {true, false})
+  {
+    PlanRequest request;
+    request.planner = planner_name;
+    request.use_knowledge = knowledge;
+    request.seed = seed;
+    request.parameters.threads = 2;
+    const auto first = planner.plan(request);
+    EXPECT_EQ(first.seed, seed);
+    expectSameAnswer(first, planner.plan(request), planner_name + (knowledge ? " knowledge" : " baseline"));
+  }
+}
+
 /** In each scene (scenes/NAME) and for seeds 1 to 3, the planner without knowledge plans with one thread, then with
  * two and three: each answers with its seed, one thread's tree and path. */
 inline void expectTheTreeOfOneThreadWithMore(const std::string& planner_name, const std::vector<std::string>& scenes)
@@ -114,6 +136,60 @@ inline void expectTheTreeOfOneThreadWithMore(const std::string& planner_name, co
     }
   }
 }
+
+/**
+ * A planning problem over scene as MotionPlanner poses it, its planner made by make from the setup's worlds, solved
+ * at once (OMPL's seed sequence and the reasoner's world belong to one problem at a time).
+ */
+struct TreeProblem
+{
+  using Make = std::function<ompl::base::PlannerPtr(const ompl::control::SpaceInformationPtr& si,
+                                                    const std::vector<ompl::control::SpaceInformationPtr>& propagators)>;
+
+  TreeProblem(const Scene& scene, bool knowledge, unsigned int seed, unsigned int worlds, const Make& make)
+  {
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    ompl::RNG::setSeed(seed);
+    PlanningOptions options;
+    options.use_knowledge = knowledge;
+    options.reasoner_lock = &reasoner_lock;  // the worlds' threads ask the one reasoner in turn
+    const AbstractKnowledge abstract = formulateOntology(reasoner(), scene);  // once, as MotionPlanner does
+    // the planner's own setup, and with more than one world one per thread (as MotionPlanner sets them up)
+    for (unsigned int w = 0; w < (worlds > 1 ? worlds + 1 : 1); ++w)
+      setups.push_back(std::make_unique<PlanningSetup>(scene, reasoner(), options, abstract));
+    PlanRequest request;
+    request.seed = seed;
+    setUpPlanningProblem(*setups.front(), request, [&](const ompl::control::SpaceInformationPtr& si) {
+      std::vector<ompl::control::SpaceInformationPtr> propagators;
+      for (size_t w = 1; w < setups.size(); ++w)
+        propagators.push_back(setups[w]->spaceInformation());
+      return make(si, propagators);
+    });
+    status = setups.front()->simpleSetup().solve(10.0);
+  }
+
+  unsigned int treeStates() const
+  {
+    ompl::base::PlannerData data(setups.front()->spaceInformation());
+    setups.front()->simpleSetup().getPlannerData(data);
+    return data.numVertices();
+  }
+
+  std::vector<double> path() const
+  {
+    std::vector<double> values;
+    const auto& ss = setups.front()->simpleSetup();
+    if (ss.haveSolutionPath())
+      for (const auto* state : ss.getSolutionPath().getStates())
+        for (unsigned int i = 0; i < setups.front()->spaceInformation()->getStateDimension(); ++i)
+          values.push_back(stateValues(state)[i]);
+    return values;
+  }
+
+  std::mutex reasoner_lock;
+  std::vector<std::unique_ptr<PlanningSetup>> setups;
+  ompl::base::PlannerStatus status;
+};
 
 /** Propagates from a state holding the robot at (x, y), commanding (vx, vy) for duration seconds. */
 struct PushExperiment

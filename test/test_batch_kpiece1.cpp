@@ -19,61 +19,7 @@ using namespace test_support;
 
 namespace
 {
-/**
- * A KPIECE1 problem over scene as MotionPlanner poses it, its planner made by make from the setup's worlds, solved
- * at once (OMPL's seed sequence and the reasoner's world belong to one problem at a time).
- */
-struct KpieceProblem
-{
-  using Make = std::function<ompl::base::PlannerPtr(const ompl::control::SpaceInformationPtr& si,
-                                                    const std::vector<ompl::control::SpaceInformationPtr>& propagators)>;
-
-  KpieceProblem(const Scene& scene, bool knowledge, unsigned int seed, unsigned int worlds, const Make& make)
-  {
-    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-    ompl::RNG::setSeed(seed);
-    PlanningOptions options;
-    options.use_knowledge = knowledge;
-    options.reasoner_lock = &reasoner_lock;  // the worlds' threads ask the one reasoner in turn
-    const AbstractKnowledge abstract = formulateOntology(reasoner(), scene);  // once, as MotionPlanner does
-    // the planner's own setup, and with more than one world one per thread (as MotionPlanner sets them up)
-    for (unsigned int w = 0; w < (worlds > 1 ? worlds + 1 : 1); ++w)
-      setups.push_back(std::make_unique<PlanningSetup>(scene, reasoner(), options, abstract));
-    PlanRequest request;
-    request.seed = seed;
-    setUpPlanningProblem(*setups.front(), request, [&](const ompl::control::SpaceInformationPtr& si) {
-      std::vector<ompl::control::SpaceInformationPtr> propagators;
-      for (size_t w = 1; w < setups.size(); ++w)
-        propagators.push_back(setups[w]->spaceInformation());
-      return make(si, propagators);
-    });
-    status = setups.front()->simpleSetup().solve(10.0);
-  }
-
-  unsigned int treeStates() const
-  {
-    ompl::base::PlannerData data(setups.front()->spaceInformation());
-    setups.front()->simpleSetup().getPlannerData(data);
-    return data.numVertices();
-  }
-
-  std::vector<double> path() const
-  {
-    std::vector<double> values;
-    const auto& ss = setups.front()->simpleSetup();
-    if (ss.haveSolutionPath())
-      for (const auto* state : ss.getSolutionPath().getStates())
-        for (unsigned int i = 0; i < setups.front()->spaceInformation()->getStateDimension(); ++i)
-          values.push_back(stateValues(state)[i]);
-    return values;
-  }
-
-  std::mutex reasoner_lock;
-  std::vector<std::unique_ptr<PlanningSetup>> setups;
-  ompl::base::PlannerStatus status;
-};
-
-KpieceProblem::Make batchKpiece1(bool interchangeable = true)
+TreeProblem::Make batchKpiece1(bool interchangeable = true)
 {
   return [interchangeable](const ompl::control::SpaceInformationPtr& si,
                            const std::vector<ompl::control::SpaceInformationPtr>& propagators) {
@@ -89,10 +35,10 @@ TEST(BatchKPIECE1, WithOneWorldItGrowsTheTreeOfOmplsKPIECE1)
     for (const unsigned int seed : {1u, 2u, 5u})
     {
       const std::string what = std::string(knowledge ? "knowledge" : "baseline") + " seed " + std::to_string(seed);
-      KpieceProblem ompl_kpiece(clutter, knowledge, seed, 1, [](const auto& si, const auto&) {
+      TreeProblem ompl_kpiece(clutter, knowledge, seed, 1, [](const auto& si, const auto&) {
         return std::make_shared<ompl::control::KPIECE1>(si);
       });
-      KpieceProblem batch_kpiece(clutter, knowledge, seed, 1, batchKpiece1());
+      TreeProblem batch_kpiece(clutter, knowledge, seed, 1, batchKpiece1());
       ASSERT_EQ(ompl_kpiece.status, ompl::base::PlannerStatus::EXACT_SOLUTION) << what;
       EXPECT_EQ(batch_kpiece.status, ompl::base::PlannerStatus::EXACT_SOLUTION) << what;
       EXPECT_EQ(batch_kpiece.treeStates(), ompl_kpiece.treeStates()) << what;
@@ -125,7 +71,7 @@ TEST(BatchKPIECE1, WithTwoWorldsEveryEdgeIsItsControlPropagatedFromTheParent)
   const Scene clutter = loadScene(kSource + "/scenes/clutter_8/scene.yaml");
   for (const bool knowledge : {true, false})
   {
-    KpieceProblem problem(clutter, knowledge, 2, 2, batchKpiece1());
+    TreeProblem problem(clutter, knowledge, 2, 2, batchKpiece1());
     ASSERT_EQ(problem.status, ompl::base::PlannerStatus::EXACT_SOLUTION);
     expectEdgesArePropagations(*problem.setups.front(), 20, knowledge ? "knowledge" : "baseline");
   }
@@ -146,7 +92,7 @@ TEST(BatchKPIECE1, TwoWorldsGiveTheSameTreeForTheSameSeedAndNotOneWorldsTree)
     std::vector<std::vector<double>> paths;
     for (const unsigned int worlds : {2u, 2u, 1u})
     {
-      const KpieceProblem problem(scene, knowledge, 3, worlds, batchKpiece1(interchangeable));
+      const TreeProblem problem(scene, knowledge, 3, worlds, batchKpiece1(interchangeable));
       ASSERT_EQ(problem.status, ompl::base::PlannerStatus::EXACT_SOLUTION) << what << ", " << worlds << " world(s)";
       states.push_back(problem.treeStates());
       paths.push_back(problem.path());
@@ -235,20 +181,17 @@ TEST(ParallelMode, UnknownModesAndOneTreeForARacingPlannerAreRefused)
   EXPECT_FALSE(unknown.attempted);
   EXPECT_NE(unknown.message.find("parallel_mode must be auto, race or one_tree, got 'fastest'"), std::string::npos)
       << unknown.message;
-  for (const std::string name : {"PDST", "EST"})
-  {
-    const auto refused = planner.plan(twoThreads(name, "one_tree", 1));
-    EXPECT_FALSE(refused.attempted) << name;
-    EXPECT_NE(refused.message.find("only KPIECE1, RRT and SST grow one tree"), std::string::npos) << refused.message;
-    auto race = twoThreads(name, "race", 1);
-    race.use_knowledge = true;
-    EXPECT_TRUE(planner.plan(race).success) << name;
-  }
+  const auto refused = planner.plan(twoThreads("PDST", "one_tree", 1));
+  EXPECT_FALSE(refused.attempted);
+  EXPECT_NE(refused.message.find("only KPIECE1, RRT, SST and EST grow one tree"), std::string::npos) << refused.message;
+  auto race = twoThreads("PDST", "race", 1);
+  race.use_knowledge = true;
+  EXPECT_TRUE(planner.plan(race).success);
   EXPECT_TRUE(growsOneTree("RRT", "auto"));
   EXPECT_TRUE(growsOneTree("KPIECE1", "auto"));
   EXPECT_TRUE(growsOneTree("SST", "auto"));
   EXPECT_FALSE(growsOneTree("PDST", "auto"));
-  EXPECT_FALSE(growsOneTree("EST", "auto"));
+  EXPECT_TRUE(growsOneTree("EST", "auto"));
   EXPECT_TRUE(growsOneTree("KPIECE1", "one_tree"));
   EXPECT_FALSE(growsOneTree("RRT", "race"));
 }

@@ -200,7 +200,7 @@ class PlannerNode(unittest.TestCase):
         self.assertEqual(again.tree_states, response.tree_states)
         self.assertEqual(robot_path_of(again), robot_path_of(response))
         for parameters, expected in [(["threads=2", "parallel_mode=fastest"], "parallel_mode must be auto, race or one_tree"),
-                                     (["parallel_mode=one_tree"], "only KPIECE1, RRT and SST grow one tree")]:
+                                     (["parallel_mode=one_tree"], "only KPIECE1, RRT, SST and EST grow one tree")]:
             refused = self.request("PDST", 1, parameters=parameters)
             self.assertFalse(refused.success)
             self.assertIn(expected, refused.message)
@@ -218,7 +218,7 @@ class PlannerNode(unittest.TestCase):
         finally:
             rospy.delete_param("/planner/parallel_mode")
         self.assertFalse(from_the_node.success)
-        self.assertIn("only KPIECE1, RRT and SST grow one tree", from_the_node.message)
+        self.assertIn("only KPIECE1, RRT, SST and EST grow one tree", from_the_node.message)
         # auto (the default) grows KPIECE1's one tree too
         self.assertEqual(self.request("KPIECE1", 3, parameters=["threads=2"]).tree_states, response.tree_states)
 

@@ -141,19 +141,7 @@ TEST(StateGuidedSST, TwoWorldsGrowOneTreeTheSameForASeedEachEdgeItsControlPropag
 TEST(StateGuidedSST, TwoThreadsOfARequestGrowOneTreeAndAnswerWithItsSeed)
 {
   ASSERT_TRUE(odeRandomPerThread());
-  const Scene chain = loadScene(kSource + "/scenes/chain_2/scene.yaml");
-  MotionPlanner planner(chain, reasoner());
-  for (const bool knowledge : {true, false})
-  {
-    PlanRequest request;
-    request.planner = "SST";
-    request.use_knowledge = knowledge;
-    request.seed = 3;
-    request.parameters.threads = 2;
-    const auto first = planner.plan(request);
-    EXPECT_EQ(first.seed, 3u);
-    expectSameAnswer(first, planner.plan(request), knowledge ? "knowledge" : "baseline");
-  }
+  expectTwoThreadsAnswerTheSameTwice(loadScene(kSource + "/scenes/chain_2/scene.yaml"), "SST", 3);
 }
 
 TEST(StateGuidedSST, WithoutKnowledgeAnyNumberOfThreadsGrowsTheTreeOfOne)

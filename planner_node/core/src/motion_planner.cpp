@@ -1,6 +1,7 @@
 #include "ontological_planner/motion_planner.h"
 #include "ontological_planner/plan_explanation.h"
 
+#include "ontological_planner/batch_est.h"
 #include "ontological_planner/batch_kpiece1.h"
 #include "ontological_planner/batch_rrt.h"
 #include "ontological_planner/knowledge_control_sampler.h"
@@ -9,7 +10,6 @@
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/control/PathControl.h>
-#include <ompl/control/planners/est/EST.h>
 #include <ompl/control/planners/pdst/PDST.h>
 #include <ompl/util/Console.h>
 
@@ -77,7 +77,10 @@ const std::vector<std::string>& parallelModes()
   return modes;
 }
 
-bool canGrowOneTree(const std::string& planner) { return planner == "KPIECE1" || planner == "RRT" || planner == "SST"; }
+bool canGrowOneTree(const std::string& planner)
+{
+  return planner == "KPIECE1" || planner == "RRT" || planner == "SST" || planner == "EST";
+}
 
 bool growsOneTree(const std::string& planner, const std::string& parallel_mode)
 {
@@ -99,7 +102,7 @@ ompl::base::PlannerPtr createPlanner(const std::string& name, const ompl::contro
   else if (name == "SST")
     planner = withGoalBias<StateGuidedSST>(si, p.goal_bias, propagators, interchangeable_worlds, state_free_controls);
   else if (name == "EST")
-    planner = withGoalBias<ompl::control::EST>(si, p.goal_bias);
+    planner = withGoalBias<BatchEST>(si, p.goal_bias, propagators, interchangeable_worlds);
   else
   {
     std::string known;
@@ -149,7 +152,7 @@ std::optional<std::string> requestProblem(const PlanRequest& request)
     return "parallel_mode must be " + known + ", got '" + mode + "'";
   }
   if (mode == "one_tree" && !canGrowOneTree(request.planner))
-    return "parallel_mode one_tree: only KPIECE1, RRT and SST grow one tree with several threads (" + request.planner +
+    return "parallel_mode one_tree: only KPIECE1, RRT, SST and EST grow one tree with several threads (" + request.planner +
            " races instances: parallel_mode race or auto)";
   const PlannerParameters& p = request.parameters;
   if (!(p.goal_bias >= 0.0 && p.goal_bias <= 1.0))

@@ -12,7 +12,7 @@
 namespace ontological_planner::core
 {
 /**
- * \brief What BatchRRT and StateGuidedSST share of their trees of motions. A Motion has a state, the control
+ * \brief What BatchRRT, StateGuidedSST and BatchEST share of their trees of motions. A Motion has a state, the control
  * and number of propagation steps that reached it from its parent, and its parent (nullptr at the root).
  */
 namespace control_tree

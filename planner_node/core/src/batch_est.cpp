@@ -1,0 +1,139 @@
+#include "ontological_planner/batch_est.h"
+
+#include "ontological_planner/control_tree.h"
+#include "ontological_planner/expansion_pipeline.h"
+
+
+#include <limits>
+#include <memory>
+#include <utility>
+
+namespace ontological_planner::core
+{
+BatchEST::BatchEST(const ompl::control::SpaceInformationPtr& si,
+                   std::vector<ompl::control::SpaceInformationPtr> propagators, bool interchangeable_worlds)
+  : ompl::control::EST(si)
+  , propagators_(ExpansionPipeline::worldsOf(si, std::move(propagators), "BatchEST"))
+  , interchangeable_worlds_(interchangeable_worlds)
+{
+}
+
+void BatchEST::setup()
+{
+  ompl::control::EST::setup();
+  ExpansionPipeline::setUp(propagators_);
+}
+
+void BatchEST::clear()
+{
+  ompl::control::EST::clear();
+  control_sampler_.reset();
+}
+
+ompl::base::PlannerStatus BatchEST::solve(const ompl::base::PlannerTerminationCondition& ptc)
+{
+  if (propagators_.size() == 1 && propagators_.front().get() == siC_)
+    return ompl::control::EST::solve(ptc);
+  return solveInPipeline(ptc);
+}
+
+void BatchEST::draw(Expansion& e, ompl::base::State* target, ompl::base::GoalSampleableRegion* goal)
+{
+  e.existing = selectMotion();
+  if (goal && rng_.uniform01() < goalBias_ && goal->canSample())
+    goal->sampleGoal(target);
+  else if (!sampler_->sampleNear(target, e.existing->state, maxDistance_))
+  {
+    e.existing = nullptr;  // no valid state near it: this iteration expands nothing
+    return;
+  }
+  control_sampler_->sampleNext(e.control, e.existing->control, e.existing->state);
+  e.steps = control_sampler_->sampleStepCount(siC_->getMinControlDuration(), siC_->getMaxControlDuration());
+}
+
+bool BatchEST::add(const Expansion& e, ompl::base::Goal& goal, Progress& progress)
+{
+  if (!e.existing || e.valid_steps < siC_->getMinControlDuration())
+    return false;
+  auto* motion = new Motion(siC_);
+  si_->copyState(motion->state, e.end);
+  siC_->copyControl(motion->control, e.control);
+  motion->steps = e.valid_steps;
+  motion->parent = e.existing;
+  addMotion(motion);
+  double distance = 0.0;
+  const bool solved = goal.isSatisfied(motion->state, &distance);
+  if (solved)
+  {
+    progress.solution = motion;
+    progress.closest_distance = distance;
+  }
+  else if (distance < progress.closest_distance)
+  {
+    progress.closest_distance = distance;
+    progress.closest = motion;
+  }
+  return solved;
+}
+
+ompl::base::PlannerStatus BatchEST::solveInPipeline(const ompl::base::PlannerTerminationCondition& ptc)
+{
+  checkValidity();
+  ompl::base::Goal* goal = pdef_->getGoal().get();
+  auto* goal_s = dynamic_cast<ompl::base::GoalSampleableRegion*>(goal);
+  while (const ompl::base::State* start = pis_.nextStart())
+  {
+    auto* motion = new Motion(siC_);
+    si_->copyState(motion->state, start);
+    siC_->nullControl(motion->control);
+    addMotion(motion);
+  }
+  if (tree_.grid.size() == 0)
+  {
+    OMPL_ERROR("%s: There are no valid initial states!", getName().c_str());
+    return ompl::base::PlannerStatus::INVALID_START;
+  }
+  if (!sampler_)
+    sampler_ = si_->allocValidStateSampler();
+  if (!control_sampler_)
+    control_sampler_ = siC_->allocControlSampler();
+
+  const ExpansionPipeline pipeline(propagators_, interchangeable_worlds_);
+  std::vector<Expansion> slots(pipeline.slots());
+  for (auto& e : slots)
+  {
+    e.control = siC_->allocControl();
+    e.end = si_->allocState();
+  }
+  ompl::base::State* target = si_->allocState();
+  Progress progress;
+  progress.closest_distance = std::numeric_limits<double>::infinity();
+  ExpansionPipeline::Steps steps;
+  steps.window = [&] { return pipeline.window(tree_.size); };
+  steps.draw = [&](size_t i) { draw(slots[i], target, goal_s); };
+  steps.propagate = [&](size_t i, const ompl::control::SpaceInformation& world) {
+    Expansion& e = slots[i];
+    if (e.existing)
+      e.valid_steps = world.propagateWhileValid(e.existing->state, e.control, static_cast<int>(e.steps), e.end);
+  };
+  steps.add = [&](size_t i) { return add(slots[i], *goal, progress); };
+  pipeline.run(steps, ptc);
+  for (auto& e : slots)
+  {
+    siC_->freeControl(e.control);
+    si_->freeState(e.end);
+  }
+  si_->freeState(target);
+
+  const bool approximate = progress.solution == nullptr;
+  Motion* end = approximate ? progress.closest : progress.solution;
+  if (!end)
+    return ompl::base::PlannerStatus::TIMEOUT;
+  lastGoalMotion_ = end;
+  const auto path = control_tree::pathTo(std::static_pointer_cast<ompl::control::SpaceInformation>(si_), end);
+  pdef_->addSolutionPath(path, approximate, progress.closest_distance, getName());
+  OMPL_INFORM("%s: Created %u states in %u cells", getName().c_str(), tree_.size, tree_.grid.size());
+  return {true, approximate};
+}
+
+}  // namespace ontological_planner::core
