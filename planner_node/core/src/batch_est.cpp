@@ -89,10 +89,7 @@ ompl::base::PlannerStatus BatchEST::solveInPipeline(const ompl::base::PlannerTer
     addMotion(motion);
   }
   if (tree_.grid.size() == 0)
-  {
-    OMPL_ERROR("%s: There are no valid initial states!", getName().c_str());
-    return ompl::base::PlannerStatus::INVALID_START;
-  }
+    return control_tree::invalidStart(*this);
   if (!sampler_)
     sampler_ = si_->allocValidStateSampler();
   if (!control_sampler_)

@@ -126,10 +126,7 @@ ompl::base::PlannerStatus BatchKPIECE1::solveInPipeline(const ompl::base::Planne
     addMotion(motion, 1.0);
   }
   if (tree_.grid.size() == 0)
-  {
-    OMPL_ERROR("%s: There are no valid initial states!", getName().c_str());
-    return ompl::base::PlannerStatus::INVALID_START;
-  }
+    return control_tree::invalidStart(*this);
   if (!controlSampler_)
     controlSampler_ = siC_->allocControlSampler();
 

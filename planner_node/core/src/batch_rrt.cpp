@@ -166,10 +166,7 @@ ompl::base::PlannerStatus BatchRRT::solve(const ompl::base::PlannerTerminationCo
     nn_->add(motion);
   }
   if (nn_->size() == 0)
-  {
-    OMPL_ERROR("%s: There are no valid initial states!", getName().c_str());
-    return ompl::base::PlannerStatus::INVALID_START;
-  }
+    return control_tree::invalidStart(*this);
   if (!sampler_)
     sampler_ = si_->allocStateSampler();
   if (!control_sampler_)
@@ -186,7 +183,6 @@ ompl::base::PlannerStatus BatchRRT::solve(const ompl::base::PlannerTerminationCo
   Motion* closest = nullptr;
   double closest_distance = std::numeric_limits<double>::infinity();
   std::vector<Motion*> added;  // the motions the expansions added, in order
-  size_t revised = 0;
   ExpansionPipeline::Steps steps;
   steps.window = [&] { return pipeline.window(nn_->size()); };
   steps.draw = [&](size_t i) {
@@ -196,12 +192,8 @@ ompl::base::PlannerStatus BatchRRT::solve(const ompl::base::PlannerTerminationCo
   steps.propagate = [&](size_t i, const ompl::control::SpaceInformation& world) { propagate(slots[i], world); };
   steps.add = [&](size_t i) { return add(slots[i], *goal, solution, closest, closest_distance, added); };
   if (state_free_controls_ && pipeline.worlds() > 1)
-    steps.revise = [&](size_t i) {
-      const bool again = reviseNearest(slots[i], added);
-      revised += again ? 1 : 0;
-      return again;
-    };
-  pipeline.run(steps, ptc);
+    steps.revise = [&](size_t i) { return reviseNearest(slots[i], added); };
+  const size_t revised = pipeline.run(steps, ptc);
   for (auto& e : slots)  // expansions after the solution
   {
     for (auto* state : e.states)

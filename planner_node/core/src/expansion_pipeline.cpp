@@ -45,7 +45,8 @@ public:
   {
   }
 
-  void run()
+  /** Runs the threads; returns how many expansions were propagated again. */
+  size_t run()
   {
     std::vector<std::thread> threads;
     for (unsigned int w = 1; w < worlds_.size(); ++w)
@@ -57,6 +58,7 @@ public:
       std::rethrow_exception(failure_);
     for (; !reached_ && added_ < drawn_; ++added_)  // the expansions in flight when ptc stopped the draws
       reached_ = revisedAndAdded(added_ % slots_, *worlds_.front());
+    return revised_;
   }
 
 private:
@@ -128,7 +130,10 @@ private:
   bool revisedAndAdded(size_t slot, const ompl::control::SpaceInformation& world)
   {
     if (steps_.revise && steps_.revise(slot))
+    {
       steps_.propagate(slot, world);
+      ++revised_;
+    }
     return steps_.add(slot);
   }
 
@@ -179,6 +184,7 @@ private:
   std::mutex order_;  ///< held while drawing and adding; guards what follows
   size_t drawn_{0};
   size_t added_{0};
+  size_t revised_{0};  ///< expansions propagated again
   bool reached_{false};
   std::atomic<bool> stopping_{false};
   std::mutex failure_mutex_;
@@ -225,11 +231,11 @@ size_t ExpansionPipeline::window(size_t tree_states) const
 
 size_t ExpansionPipeline::slots() const { return worlds() == 1 ? 1 : worlds() * kExpansionsPerWorld; }
 
-void ExpansionPipeline::run(const Steps& steps, const ompl::base::PlannerTerminationCondition& ptc) const
+size_t ExpansionPipeline::run(const Steps& steps, const ompl::base::PlannerTerminationCondition& ptc) const
 {
   if (steps.revise && !interchangeable_worlds_)  // expansion k is world k mod n's: the adding thread's is another
     throw std::invalid_argument("ExpansionPipeline: revised draws need interchangeable worlds");
-  Pipeline(steps, ptc, worlds_, interchangeable_worlds_, slots()).run();
+  return Pipeline(steps, ptc, worlds_, interchangeable_worlds_, slots()).run();
 }
 
 }  // namespace ontological_planner::core

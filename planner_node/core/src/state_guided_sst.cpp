@@ -234,10 +234,7 @@ ompl::base::PlannerStatus StateGuidedSST::solve(const ompl::base::PlannerTermina
     represent(witnessOf(motion->state), motion);
   }
   if (nn_->size() == 0)
-  {
-    OMPL_ERROR("%s: There are no valid initial states!", getName().c_str());
-    return ompl::base::PlannerStatus::INVALID_START;
-  }
+    return control_tree::invalidStart(*this);
   if (!sampler_)
     sampler_ = si_->allocStateSampler();
   if (!control_sampler_)
@@ -254,7 +251,6 @@ ompl::base::PlannerStatus StateGuidedSST::solve(const ompl::base::PlannerTermina
   Progress progress;
   progress.solution_cost = objective_->infiniteCost();
   size_t judged = 0;
-  size_t revised = 0;
   ExpansionPipeline::Steps steps;
   steps.window = [&] { return pipeline.window(nn_->size()); };
   steps.draw = [&](size_t i) {
@@ -270,12 +266,8 @@ ompl::base::PlannerStatus StateGuidedSST::solve(const ompl::base::PlannerTermina
     return add(slots[i], *goal, progress);
   };
   if (state_free_controls_ && pipeline.worlds() > 1)
-    steps.revise = [&](size_t i) {
-      const bool again = slots[i].drawn_after < judged && reviseSelection(slots[i]);
-      revised += again ? 1 : 0;
-      return again;
-    };
-  pipeline.run(steps, ptc);
+    steps.revise = [&](size_t i) { return slots[i].drawn_after < judged && reviseSelection(slots[i]); };
+  const size_t revised = pipeline.run(steps, ptc);
   for (auto& e : slots)
   {
     siC_->freeControl(e.control);

@@ -1,10 +1,12 @@
 #ifndef ONTOLOGICAL_PLANNER_CONTROL_TREE_H
 #define ONTOLOGICAL_PLANNER_CONTROL_TREE_H
 
+#include <ompl/base/Planner.h>
 #include <ompl/base/PlannerData.h>
 #include <ompl/control/PathControl.h>
 #include <ompl/control/PlannerData.h>
 #include <ompl/control/SpaceInformation.h>
+#include <ompl/util/Console.h>
 
 #include <memory>
 #include <vector>
@@ -12,11 +14,18 @@
 namespace ontological_planner::core
 {
 /**
- * \brief What BatchRRT, StateGuidedSST and BatchEST share of their trees of motions. A Motion has a state, the control
+ * \brief What the one-tree planners (BatchRRT, StateGuidedSST, BatchEST, BatchKPIECE1) share of their trees of motions. A Motion has a state, the control
  * and number of propagation steps that reached it from its parent, and its parent (nullptr at the root).
  */
 namespace control_tree
 {
+/** \brief A planner's answer when its tree holds no valid start, logged as OMPL's planners log it. */
+inline ompl::base::PlannerStatus invalidStart(const ompl::base::Planner& planner)
+{
+  OMPL_ERROR("%s: There are no valid initial states!", planner.getName().c_str());
+  return ompl::base::PlannerStatus::INVALID_START;
+}
+
 /** \brief The path from the root to end, its states and controls copied (the tree may drop them later). */
 template <typename Motion>
 std::shared_ptr<ompl::control::PathControl> pathTo(const ompl::control::SpaceInformationPtr& si, const Motion* end)

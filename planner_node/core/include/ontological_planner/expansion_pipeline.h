@@ -75,9 +75,10 @@ public:
    * \brief Draws, propagates and adds expansions until ptc holds before a draw or add reaches the goal; returns
    * when every thread is done. After ptc the expansions in flight are added too (in order, until the goal);
    * after the goal they are not. The first exception a step throws in any thread is thrown again, once all have
-   * stopped. \throws std::invalid_argument for a revise step over worlds that are not interchangeable.
+   * stopped. Returns how many expansions a revise step had propagated again.
+   * \throws std::invalid_argument for a revise step over worlds that are not interchangeable.
    */
-  void run(const Steps& steps, const ompl::base::PlannerTerminationCondition& ptc) const;
+  size_t run(const Steps& steps, const ompl::base::PlannerTerminationCondition& ptc) const;
 
 private:
   std::vector<ompl::control::SpaceInformationPtr> worlds_;
