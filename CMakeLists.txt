@@ -72,6 +72,7 @@ add_library(op_core
   planner_node/core/src/knowledge_propagator.cpp
   planner_node/core/src/expansion_pipeline.cpp
   planner_node/core/src/batch_est.cpp
+  planner_node/core/src/batch_pdst.cpp
   planner_node/core/src/batch_kpiece1.cpp
   planner_node/core/src/batch_rrt.cpp
   planner_node/core/src/state_guided_sst.cpp
@@ -155,7 +156,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_scene op_scene gtest_main)
   target_compile_definitions(test_scene PRIVATE SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
-  foreach(core_test test_physics test_knowledge_rules test_knowledge_instantiator test_motion_planner test_batch_rrt test_batch_kpiece1 test_batch_est
+  foreach(core_test test_physics test_knowledge_rules test_knowledge_instantiator test_motion_planner test_batch_rrt test_batch_kpiece1 test_batch_est test_batch_pdst
                     test_expansion_pipeline
                     test_state_guided_sst
                     test_guidance test_carrying

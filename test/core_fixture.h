@@ -92,9 +92,10 @@ inline void expectSameAnswer(const PlanResult& first, const PlanResult& second, 
     ASSERT_EQ(second.trajectory[i][first.robot].x, first.trajectory[i][first.robot].x) << what << " sample " << i;
 }
 
-/** With knowledge and without, two threads of a request for the planner over scene answer with its seed, the same
- * tree and path twice. */
-inline void expectTwoThreadsAnswerTheSameTwice(const Scene& scene, const std::string& planner_name, unsigned int seed)
+/** With knowledge and without, two threads of a request for the planner over scene (growing one tree: the planner's
+ * auto, or one_tree) answer with its seed, the same tree and path twice. */
+inline void expectTwoThreadsAnswerTheSameTwice(const Scene& scene, const std::string& planner_name, unsigned int seed,
+                                               const std::string& parallel_mode = "auto")
 {
   MotionPlanner planner(scene, reasoner());
   for (const bool knowledge : {true, false})
@@ -104,6 +105,7 @@ inline void expectTwoThreadsAnswerTheSameTwice(const Scene& scene, const std::st
     request.use_knowledge = knowledge;
     request.seed = seed;
     request.parameters.threads = 2;
+    request.parameters.parallel_mode = parallel_mode;
     const auto first = planner.plan(request);
     EXPECT_EQ(first.seed, seed);
     expectSameAnswer(first, planner.plan(request), planner_name + (knowledge ? " knowledge" : " baseline"));

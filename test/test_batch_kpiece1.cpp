@@ -174,24 +174,25 @@ TEST(ParallelMode, RaceAnswersWithTheWinnersSeedAndItsTreeOfOneThread)
   }
 }
 
-TEST(ParallelMode, UnknownModesAndOneTreeForARacingPlannerAreRefused)
+TEST(ParallelMode, UnknownModesAreRefusedAndAutoRacesPDSTAlone)
 {
   MotionPlanner planner(paperRoom(), reasoner());
   const auto unknown = planner.plan(twoThreads("KPIECE1", "fastest", 1));
   EXPECT_FALSE(unknown.attempted);
   EXPECT_NE(unknown.message.find("parallel_mode must be auto, race or one_tree, got 'fastest'"), std::string::npos)
       << unknown.message;
-  const auto refused = planner.plan(twoThreads("PDST", "one_tree", 1));
-  EXPECT_FALSE(refused.attempted);
-  EXPECT_NE(refused.message.find("only KPIECE1, RRT, SST and EST grow one tree"), std::string::npos) << refused.message;
-  auto race = twoThreads("PDST", "race", 1);
-  race.use_knowledge = true;
-  EXPECT_TRUE(planner.plan(race).success);
+  for (const std::string mode : {"race", "one_tree"})
+  {
+    auto request = twoThreads("PDST", mode, 1);
+    request.use_knowledge = true;
+    EXPECT_TRUE(planner.plan(request).success) << mode;
+  }
   EXPECT_TRUE(growsOneTree("RRT", "auto"));
   EXPECT_TRUE(growsOneTree("KPIECE1", "auto"));
   EXPECT_TRUE(growsOneTree("SST", "auto"));
   EXPECT_FALSE(growsOneTree("PDST", "auto"));
   EXPECT_TRUE(growsOneTree("EST", "auto"));
   EXPECT_TRUE(growsOneTree("KPIECE1", "one_tree"));
+  EXPECT_TRUE(growsOneTree("PDST", "one_tree"));
   EXPECT_FALSE(growsOneTree("RRT", "race"));
 }

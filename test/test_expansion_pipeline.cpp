@@ -41,7 +41,7 @@ struct Recorder
   {
     ExpansionPipeline::Steps s;
     s.window = [this] { return window; };
-    s.draw = [this](size_t slot) {
+    s.draw = [this](size_t slot, const ompl::control::SpaceInformation&) {
       in_slot.at(slot) = drawn;
       added_before_draw.push_back(added.size());
       ++drawn;
@@ -158,10 +158,10 @@ TEST(ExpansionPipeline, AStepThatThrowsInAnyThreadEndsTheRunWithItsError)
     const auto propagate = steps.propagate;
     const auto add = steps.add;
     if (step == "draw")
-      steps.draw = [&](size_t slot) {
+      steps.draw = [&](size_t slot, const ompl::control::SpaceInformation& world) {
         if (recorder.drawn == 41)
           throw std::runtime_error("draw failed");
-        draw(slot);
+        draw(slot, world);
       };
     else if (step == "propagate")
       steps.propagate = [&](size_t slot, const ompl::control::SpaceInformation& world) {

@@ -139,3 +139,40 @@ TEST(Physics, WithSleepersTheSameStateHasTheSameFuture)
                         e.setup->physics().stateDimension() * sizeof(double)),
             0);
 }
+
+TEST(Physics, AMotionPropagatedAStepAtATimeGoesThroughTheSameStates)
+{
+  // a planner may split a motion anywhere (PDST) and find its states again from any of them
+  const Scene chain = loadScene(kSource + "/scenes/chain_3/scene.yaml");
+  for (const bool knowledge : {false, true})
+  {
+    PushExperiment e(knowledge, chain);
+    const auto& si = e.setup->spaceInformation();
+    const size_t bytes = e.setup->physics().stateDimension() * sizeof(double);
+    ompl::control::Control* control = si->allocControl();
+    double* u = control->as<ompl::control::RealVectorControlSpace::ControlType>()->values;
+    struct Push
+    {
+      double x, y, vx, vy;
+      const char* body;
+    };
+    for (const Push& p : {Push{1.45, 0.6, 0.8, 0.0, "cart_1"}, Push{1.55, 1.05, 0.0, 0.8, "crate_2"}})
+    {
+      const auto start = e.startWithRobotAt(p.x, p.y);
+      u[0] = p.vx;
+      u[1] = p.vy;
+      const unsigned int steps = 60;
+      ompl::base::ScopedState<> whole(si->getStateSpace()), stepwise(start), next(si->getStateSpace());
+      for (unsigned int k = 1; k <= steps; ++k)
+      {
+        si->propagate(start.get(), control, static_cast<int>(k), whole.get());
+        si->propagate(stepwise.get(), control, 1, next.get());
+        stepwise = next;
+        ASSERT_EQ(std::memcmp(stateValues(whole.get()), stateValues(stepwise.get()), bytes), 0)
+            << (knowledge ? "knowledge" : "baseline") << ", push of " << p.body << ", step " << k;
+      }
+      EXPECT_NE(e.bodyBlock(whole, p.body), e.bodyBlock(start, p.body)) << p.body << " did not move";
+    }
+    si->freeControl(control);
+  }
+}

@@ -199,11 +199,9 @@ class PlannerNode(unittest.TestCase):
         again = self.request("KPIECE1", 3, parameters=one_tree)
         self.assertEqual(again.tree_states, response.tree_states)
         self.assertEqual(robot_path_of(again), robot_path_of(response))
-        for parameters, expected in [(["threads=2", "parallel_mode=fastest"], "parallel_mode must be auto, race or one_tree"),
-                                     (["parallel_mode=one_tree"], "only KPIECE1, RRT, SST and EST grow one tree")]:
-            refused = self.request("PDST", 1, parameters=parameters)
-            self.assertFalse(refused.success)
-            self.assertIn(expected, refused.message)
+        refused = self.request("PDST", 1, parameters=["threads=2", "parallel_mode=fastest"])
+        self.assertFalse(refused.success)
+        self.assertIn("parallel_mode must be auto, race or one_tree", refused.message)
         # the node's ~parallel_mode, read at each request: a string
         rospy.set_param("/planner/parallel_mode", 2)
         try:
@@ -212,13 +210,16 @@ class PlannerNode(unittest.TestCase):
             rospy.delete_param("/planner/parallel_mode")
         self.assertFalse(refused.success)
         self.assertIn("parameter /planner/parallel_mode: a string expected", refused.message)
+        # PDST grows one tree too where asked (the node's ~parallel_mode): the same for its seed twice
         rospy.set_param("/planner/parallel_mode", "one_tree")
         try:
             from_the_node = self.request("PDST", 3, parameters=["threads=2"])
+            pdst_again = self.request("PDST", 3, parameters=["threads=2"])
         finally:
             rospy.delete_param("/planner/parallel_mode")
-        self.assertFalse(from_the_node.success)
-        self.assertIn("only KPIECE1, RRT, SST and EST grow one tree", from_the_node.message)
+        self.assertTrue(from_the_node.success, from_the_node.message)
+        self.assertEqual(from_the_node.seed, 3)
+        self.assertEqual(pdst_again.tree_states, from_the_node.tree_states)
         # auto (the default) grows KPIECE1's one tree too
         self.assertEqual(self.request("KPIECE1", 3, parameters=["threads=2"]).tree_states, response.tree_states)
 

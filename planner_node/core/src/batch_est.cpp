@@ -4,7 +4,6 @@
 #include "ontological_planner/expansion_pipeline.h"
 
 
-#include <limits>
 #include <memory>
 #include <utility>
 
@@ -63,17 +62,7 @@ bool BatchEST::add(const Expansion& e, ompl::base::Goal& goal, Progress& progres
   addMotion(motion);
   double distance = 0.0;
   const bool solved = goal.isSatisfied(motion->state, &distance);
-  if (solved)
-  {
-    progress.solution = motion;
-    progress.closest_distance = distance;
-  }
-  else if (distance < progress.closest_distance)
-  {
-    progress.closest_distance = distance;
-    progress.closest = motion;
-  }
-  return solved;
+  return progress.record(motion, solved, distance);
 }
 
 ompl::base::PlannerStatus BatchEST::solveInPipeline(const ompl::base::PlannerTerminationCondition& ptc)
@@ -104,10 +93,9 @@ ompl::base::PlannerStatus BatchEST::solveInPipeline(const ompl::base::PlannerTer
   }
   ompl::base::State* target = si_->allocState();
   Progress progress;
-  progress.closest_distance = std::numeric_limits<double>::infinity();
   ExpansionPipeline::Steps steps;
   steps.window = [&] { return pipeline.window(tree_.size); };
-  steps.draw = [&](size_t i) { draw(slots[i], target, goal_s); };
+  steps.draw = [&](size_t i, const ompl::control::SpaceInformation&) { draw(slots[i], target, goal_s); };
   steps.propagate = [&](size_t i, const ompl::control::SpaceInformation& world) {
     Expansion& e = slots[i];
     if (e.existing)
@@ -123,7 +111,7 @@ ompl::base::PlannerStatus BatchEST::solveInPipeline(const ompl::base::PlannerTer
   si_->freeState(target);
 
   const bool approximate = progress.solution == nullptr;
-  Motion* end = approximate ? progress.closest : progress.solution;
+  Motion* end = progress.end();
   if (!end)
     return ompl::base::PlannerStatus::TIMEOUT;
   lastGoalMotion_ = end;

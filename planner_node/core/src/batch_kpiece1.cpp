@@ -93,17 +93,8 @@ bool BatchKPIECE1::addDrawn(const Expansion& e, ompl::base::Goal& goal, CloseSam
       double distance = 0.0;
       const bool solved = goal.isSatisfied(motion->state, &distance);
       Grid::Cell* cell = addMotion(motion, distance);
-      if (solved)
-      {
-        progress.solution = motion;
-        progress.closest_distance = distance;
+      if (progress.record(motion, solved, distance))
         return true;
-      }
-      if (distance < progress.closest_distance)
-      {
-        progress.closest_distance = distance;
-        progress.closest = motion;
-      }
       close_samples.consider(cell, motion, distance);
       parent = motion;
       index = last + 1;
@@ -145,7 +136,7 @@ ompl::base::PlannerStatus BatchKPIECE1::solveInPipeline(const ompl::base::Planne
   Progress progress;
   ExpansionPipeline::Steps steps;
   steps.window = [&] { return pipeline.window(tree_.size); };
-  steps.draw = [&](size_t i) { draw(slots[i], close_samples); };
+  steps.draw = [&](size_t i, const ompl::control::SpaceInformation&) { draw(slots[i], close_samples); };
   steps.propagate = [&](size_t i, const ompl::control::SpaceInformation& world) {
     Expansion& e = slots[i];
     e.valid_steps = world.propagateWhileValid(e.from->state, e.control, static_cast<int>(e.steps), e.states, false);
@@ -160,7 +151,7 @@ ompl::base::PlannerStatus BatchKPIECE1::solveInPipeline(const ompl::base::Planne
   }
 
   const bool approximate = progress.solution == nullptr;
-  Motion* end = approximate ? progress.closest : progress.solution;
+  Motion* end = progress.end();
   if (end == nullptr)
     return ompl::base::PlannerStatus::TIMEOUT;
   lastGoalMotion_ = end;

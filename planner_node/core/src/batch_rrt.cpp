@@ -185,7 +185,7 @@ ompl::base::PlannerStatus BatchRRT::solve(const ompl::base::PlannerTerminationCo
   std::vector<Motion*> added;  // the motions the expansions added, in order
   ExpansionPipeline::Steps steps;
   steps.window = [&] { return pipeline.window(nn_->size()); };
-  steps.draw = [&](size_t i) {
+  steps.draw = [&](size_t i, const ompl::control::SpaceInformation&) {
     draw(slots[i], goal_s);
     slots[i].drawn_after = added.size();
   };

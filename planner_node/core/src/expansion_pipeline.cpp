@@ -108,7 +108,7 @@ private:
           return;
         }
         slot = drawn_ % slots_;
-        steps_.draw(slot);
+        steps_.draw(slot, world);
         slot_states_[slot].store(kInFlight, std::memory_order_relaxed);
         ++drawn_;
       }

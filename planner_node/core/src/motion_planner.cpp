@@ -3,6 +3,7 @@
 
 #include "ontological_planner/batch_est.h"
 #include "ontological_planner/batch_kpiece1.h"
+#include "ontological_planner/batch_pdst.h"
 #include "ontological_planner/batch_rrt.h"
 #include "ontological_planner/knowledge_control_sampler.h"
 #include "ontological_planner/state_guided_sst.h"
@@ -10,7 +11,6 @@
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/control/PathControl.h>
-#include <ompl/control/planners/pdst/PDST.h>
 #include <ompl/util/Console.h>
 
 #include <algorithm>
@@ -77,14 +77,10 @@ const std::vector<std::string>& parallelModes()
   return modes;
 }
 
-bool canGrowOneTree(const std::string& planner)
-{
-  return planner == "KPIECE1" || planner == "RRT" || planner == "SST" || planner == "EST";
-}
-
 bool growsOneTree(const std::string& planner, const std::string& parallel_mode)
 {
-  return parallel_mode == "one_tree" || (parallel_mode == "auto" && canGrowOneTree(planner));
+  // PDST's one tree needs more states than one thread's where its times vary most (RESULTS.md "Scale and speed")
+  return parallel_mode == "one_tree" || (parallel_mode == "auto" && planner != "PDST");
 }
 
 ompl::base::PlannerPtr createPlanner(const std::string& name, const ompl::control::SpaceInformationPtr& si,
@@ -98,7 +94,7 @@ ompl::base::PlannerPtr createPlanner(const std::string& name, const ompl::contro
   else if (name == "RRT")
     planner = withGoalBias<BatchRRT>(si, p.goal_bias, propagators, interchangeable_worlds, state_free_controls);
   else if (name == "PDST")
-    planner = withGoalBias<ompl::control::PDST>(si, p.goal_bias);
+    planner = withGoalBias<BatchPDST>(si, p.goal_bias, propagators, interchangeable_worlds, state_free_controls);
   else if (name == "SST")
     planner = withGoalBias<StateGuidedSST>(si, p.goal_bias, propagators, interchangeable_worlds, state_free_controls);
   else if (name == "EST")
@@ -151,9 +147,6 @@ std::optional<std::string> requestProblem(const PlanRequest& request)
       known += (i == 0 ? "" : i + 1 == modes.size() ? " or " : ", ") + modes[i];
     return "parallel_mode must be " + known + ", got '" + mode + "'";
   }
-  if (mode == "one_tree" && !canGrowOneTree(request.planner))
-    return "parallel_mode one_tree: only KPIECE1, RRT, SST and EST grow one tree with several threads (" + request.planner +
-           " races instances: parallel_mode race or auto)";
   const PlannerParameters& p = request.parameters;
   if (!(p.goal_bias >= 0.0 && p.goal_bias <= 1.0))
     return "goal_bias must be a probability in [0, 1], got " + std::to_string(p.goal_bias);

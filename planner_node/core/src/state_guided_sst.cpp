@@ -253,7 +253,7 @@ ompl::base::PlannerStatus StateGuidedSST::solve(const ompl::base::PlannerTermina
   size_t judged = 0;
   ExpansionPipeline::Steps steps;
   steps.window = [&] { return pipeline.window(nn_->size()); };
-  steps.draw = [&](size_t i) {
+  steps.draw = [&](size_t i, const ompl::control::SpaceInformation&) {
     draw(slots[i], goal_s);
     slots[i].drawn_after = judged;
   };

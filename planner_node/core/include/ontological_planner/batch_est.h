@@ -1,6 +1,8 @@
 #ifndef ONTOLOGICAL_PLANNER_BATCH_EST_H
 #define ONTOLOGICAL_PLANNER_BATCH_EST_H
 
+#include "ontological_planner/control_tree.h"
+
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/control/ControlSampler.h>
 #include <ompl/control/SpaceInformation.h>
@@ -45,13 +47,7 @@ private:
     ompl::base::State* end{nullptr};
     unsigned int valid_steps{0};  ///< steps propagated before the first invalid state
   };
-  /** What the additions found: the solution, else the motion closest to the goal. */
-  struct Progress
-  {
-    Motion* solution{nullptr};
-    Motion* closest{nullptr};
-    double closest_distance{0.0};
-  };
+  using Progress = control_tree::Progress<Motion>;
 
   ompl::base::PlannerStatus solveInPipeline(const ompl::base::PlannerTerminationCondition& ptc);
   /** Draws expansion e from the grid as it stands; target: scratch for the state sampled near its motion. */

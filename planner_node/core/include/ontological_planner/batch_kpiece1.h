@@ -1,10 +1,11 @@
 #ifndef ONTOLOGICAL_PLANNER_BATCH_KPIECE1_H
 #define ONTOLOGICAL_PLANNER_BATCH_KPIECE1_H
 
+#include "ontological_planner/control_tree.h"
+
 #include <ompl/control/SpaceInformation.h>
 #include <ompl/control/planners/kpiece/KPIECE1.h>
 
-#include <limits>
 #include <vector>
 
 namespace ontological_planner::core
@@ -48,13 +49,7 @@ private:
     unsigned int valid_steps{0};             ///< steps propagated before the first invalid state
   };
 
-  /** Where the additions stand: the solution, else the motion closest to the goal. */
-  struct Progress
-  {
-    Motion* solution{nullptr};
-    Motion* closest{nullptr};
-    double closest_distance{std::numeric_limits<double>::infinity()};
-  };
+  using Progress = control_tree::Progress<Motion>;
 
   ompl::base::PlannerStatus solveInPipeline(const ompl::base::PlannerTerminationCondition& ptc);
   /** Draws expansion e from the grid as it stands. */

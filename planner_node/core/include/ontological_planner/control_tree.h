@@ -8,6 +8,7 @@
 #include <ompl/control/SpaceInformation.h>
 #include <ompl/util/Console.h>
 
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -25,6 +26,33 @@ inline ompl::base::PlannerStatus invalidStart(const ompl::base::Planner& planner
   OMPL_ERROR("%s: There are no valid initial states!", planner.getName().c_str());
   return ompl::base::PlannerStatus::INVALID_START;
 }
+
+/** \brief What a planner's additions came to: the motion that reached the goal, else the one closest to it. */
+template <typename Motion>
+struct Progress
+{
+  Motion* solution{nullptr};
+  Motion* closest{nullptr};
+  double closest_distance{std::numeric_limits<double>::infinity()};
+
+  /** Takes in an added motion at distance from the goal; returns solved. */
+  bool record(Motion* motion, bool solved, double distance)
+  {
+    if (solved)
+    {
+      solution = motion;
+      closest_distance = distance;
+    }
+    else if (distance < closest_distance)
+    {
+      closest_distance = distance;
+      closest = motion;
+    }
+    return solved;
+  }
+  /** The motion the answer ends in: the solution, else the closest (nullptr when nothing was added). */
+  Motion* end() const { return solution ? solution : closest; }
+};
 
 /** \brief The path from the root to end, its states and controls copied (the tree may drop them later). */
 template <typename Motion>

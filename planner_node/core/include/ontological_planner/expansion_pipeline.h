@@ -11,7 +11,7 @@
 namespace ontological_planner::core
 {
 /**
- * \brief The worlds a one-tree planner (BatchRRT, BatchKPIECE1) propagates its expansions in, and the order
+ * \brief The worlds a one-tree planner (BatchRRT, BatchKPIECE1, StateGuidedSST, BatchEST, BatchPDST) propagates its expansions in, and the order
  * its threads draw, propagate and add them in.
  *
  * The worlds are those of the propagators, the space informations of separate planning setups over the same
@@ -43,7 +43,8 @@ public:
   struct Steps
   {
     std::function<size_t()> window;  ///< how many expansions may be in flight when the next is drawn
-    std::function<void(size_t slot)> draw;  ///< draws the next expansion into a slot
+    /// draws the next expansion into a slot; world: the drawing thread's, for a draw that propagates
+    std::function<void(size_t slot, const ompl::control::SpaceInformation& world)> draw;
     std::function<void(size_t slot, const ompl::control::SpaceInformation& world)> propagate;  ///< any thread
     std::function<bool(size_t slot)> add;  ///< adds a slot's expansion to the tree; true: the goal is reached
     /// optional, right before add: the planner redraws what the additions since the draw change of it; true: the

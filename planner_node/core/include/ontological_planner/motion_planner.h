@@ -117,11 +117,8 @@ const std::vector<std::string>& plannerNames();
 /** \brief The values of PlannerParameters::parallel_mode. */
 const std::vector<std::string>& parallelModes();
 
-/** \brief Whether the planner can grow one tree whose expansions several worlds propagate at once (KPIECE1:
- * BatchKPIECE1, RRT: BatchRRT, SST: StateGuidedSST). */
-bool canGrowOneTree(const std::string& planner);
-
-/** \brief Whether a request for the planner in that parallel_mode grows one tree (else it races instances). */
+/** \brief Whether a request for the planner in that parallel_mode grows one tree whose expansions several worlds
+ * propagate at once (BatchKPIECE1, BatchRRT, StateGuidedSST, BatchEST, BatchPDST), else it races instances. */
 bool growsOneTree(const std::string& planner, const std::string& parallel_mode);
 
 /**

@@ -1,0 +1,432 @@
+#include "ontological_planner/batch_pdst.h"
+
+#include "ontological_planner/control_tree.h"
+#include "ontological_planner/expansion_pipeline.h"
+#include "ontological_planner/world_state_space.h"
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/control/PlannerData.h>
+#include <ompl/tools/config/SelfConfig.h>
+#include <ompl/util/Exception.h>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <utility>
+
+namespace ontological_planner::core
+{
+double BatchPDST::Segment::score() const { return priority / cell->volume; }
+
+bool BatchPDST::LowerScore::operator()(const Segment* a, const Segment* b) const { return a->score() < b->score(); }
+
+BatchPDST::Cell::Cell(double volume, ompl::base::RealVectorBounds bounds, unsigned int split_dimension)
+  : volume(volume), split_dimension(split_dimension), bounds(std::move(bounds))
+{
+}
+
+void BatchPDST::Cell::subdivide(unsigned int dimensions)
+{
+  const unsigned int next = (split_dimension + 1) % dimensions;
+  split_value = 0.5 * (bounds.low[split_dimension] + bounds.high[split_dimension]);
+  left = std::make_unique<Cell>(0.5 * volume, bounds, next);
+  left->bounds.high[split_dimension] = split_value;
+  left->segments.reserve(segments.size());
+  right = std::make_unique<Cell>(0.5 * volume, bounds, next);
+  right->bounds.low[split_dimension] = split_value;
+  right->segments.reserve(segments.size());
+}
+
+BatchPDST::Cell* BatchPDST::Cell::stab(const double* projection)
+{
+  Cell* cell = this;
+  while (cell->left)
+    cell = projection[cell->split_dimension] <= cell->split_value ? cell->left.get() : cell->right.get();
+  return cell;
+}
+
+void BatchPDST::Cell::add(Segment* segment)
+{
+  segments.push_back(segment);
+  segment->cell = this;
+}
+
+BatchPDST::BatchPDST(const ompl::control::SpaceInformationPtr& si,
+                     std::vector<ompl::control::SpaceInformationPtr> propagators, bool interchangeable_worlds,
+                     bool state_free_controls)
+  : ompl::base::Planner(si, "PDST")
+  , siC_(si.get())
+  , propagators_(ExpansionPipeline::worldsOf(si, std::move(propagators), "BatchPDST"))
+  , interchangeable_worlds_(interchangeable_worlds)
+  , state_free_controls_(state_free_controls)
+{
+  specs_.approximateSolutions = true;
+  declareParam<double>("goal_bias", this, &BatchPDST::setGoalBias, &BatchPDST::getGoalBias, "0.:.05:1.");
+}
+
+BatchPDST::~BatchPDST() { freeMemory(); }
+
+void BatchPDST::setup()
+{
+  ompl::base::Planner::setup();
+  ompl::tools::SelfConfig config(si_, getName());
+  config.configureProjectionEvaluator(projection_);
+  if (!projection_->hasBounds())
+    projection_->inferBounds();
+  if (!projection_->hasBounds())
+    throw ompl::Exception("PDST requires a projection evaluator that specifies bounds for the projected space");
+  freeMemory();
+  partition_ = std::make_unique<Cell>(1.0, projection_->getBounds(), 0);
+  last_goal_ = nullptr;
+  ExpansionPipeline::setUp(propagators_);
+}
+
+void BatchPDST::clear()
+{
+  ompl::base::Planner::clear();
+  sampler_.reset();
+  control_sampler_.reset();
+  iteration_ = 1;
+  last_goal_ = nullptr;
+  freeMemory();
+  partition_ = std::make_unique<Cell>(1.0, projection_->getBounds(), 0);
+}
+
+void BatchPDST::freeMemory()
+{
+  for (const auto& t : trajectories_)
+  {
+    if (t->end != t->start)
+      si_->freeState(t->end);
+    si_->freeState(t->start);
+    if (t->control)
+      siC_->freeControl(t->control);
+  }
+  trajectories_.clear();
+  kept_bytes_ = 0;
+  keeping_states_ = true;
+  heap_.clear();
+  segments_.clear();
+  partition_.reset();
+}
+
+BatchPDST::Trajectory* BatchPDST::addRoot(const ompl::base::State* state)
+{
+  auto root = std::make_unique<Trajectory>();
+  root->start = si_->cloneState(state);
+  root->end = root->start;
+  root->projections.resize(projection_->getDimension());
+  projection_->project(root->start, Eigen::Map<Eigen::VectorXd>(root->projections.data(),
+                                                                static_cast<Eigen::Index>(root->projections.size())));
+  segments_.push_back(std::make_unique<Segment>());
+  Segment* segment = segments_.back().get();
+  segment->trajectory = root.get();
+  partition_->add(segment);  // as OMPL's PDST: the root cell, without stabbing
+  segment->heap_element = heap_.insert(segment);
+  trajectories_.push_back(std::move(root));
+  return trajectories_.back().get();
+}
+
+void BatchPDST::updateHeap(Segment* segment)
+{
+  if (segment->heap_element)
+    heap_.update(segment->heap_element);
+  else
+    segment->heap_element = heap_.insert(segment);
+}
+
+void BatchPDST::addSegment(Segment* segment, Cell* cell)
+{
+  const unsigned int dimensions = projection_->getDimension();
+  const auto projection = [&](unsigned int step) {
+    return segment->trajectory->projections.data() + static_cast<size_t>(step) * dimensions;
+  };
+  const unsigned int steps = segment->steps;
+  if (steps <= 1)
+  {
+    cell->stab(projection(segment->offset + steps))->add(segment);
+    updateHeap(segment);
+    return;
+  }
+  // the cells of the states after its first step and before its last decide, as in OMPL's PDST, whose loop runs
+  // while its step count stays below the remaining segment's steps
+  const unsigned int first = segment->offset;
+  Cell* previous = nullptr;
+  for (unsigned int i = 0, duration = 0; i + 1 < segment->steps; ++i, ++duration)
+  {
+    Cell* here = cell->stab(projection(first + i + 1));
+    if (duration > 0 && here != previous)
+    {
+      segments_.push_back(std::make_unique<Segment>());
+      Segment* piece = segments_.back().get();
+      piece->trajectory = segment->trajectory;
+      piece->offset = segment->offset;
+      piece->steps = duration;
+      piece->priority = segment->priority;
+      previous->add(piece);
+      updateHeap(piece);
+      segment->offset += duration;
+      segment->steps -= duration;
+      duration = 0;
+    }
+    previous = here;
+  }
+  previous->add(segment);
+  updateHeap(segment);
+}
+
+void BatchPDST::stateAlong(const Trajectory& trajectory, unsigned int steps, ompl::base::State* state,
+                           const ompl::control::SpaceInformation& world) const
+{
+  if (steps == trajectory.steps)
+    si_->copyState(state, trajectory.end);
+  else if (steps > 0 && !trajectory.states.empty())
+  {
+    const size_t values = si_->getStateDimension();
+    std::copy_n(trajectory.states.data() + (steps - 1) * values, values, stateValues(state));
+  }
+  else
+    world.propagate(trajectory.start, trajectory.control, static_cast<int>(steps), state);
+}
+
+void BatchPDST::sampleControl(Expansion& e)
+{
+  // as the directed control sampler of OMPL's PDST samples one: from the state, after the previous control
+  const ompl::control::Control* previous = e.from->control;
+  if (state_free_controls_)
+    previous ? control_sampler_->sampleNext(e.control, previous) : control_sampler_->sample(e.control);
+  else if (previous)
+    control_sampler_->sampleNext(e.control, previous, e.branch);
+  else
+    control_sampler_->sample(e.control, e.branch);
+  e.steps = control_sampler_->sampleStepCount(siC_->getMinControlDuration(), siC_->getMaxControlDuration());
+}
+
+void BatchPDST::draw(Expansion& e, ompl::base::GoalSampleableRegion* goal, const ompl::control::SpaceInformation& world)
+{
+  Segment* selected = heap_.top()->data;
+  selected->priority = selected->priority * 2.0 + 1.0;
+  heap_.update(selected->heap_element);
+  e.selected = selected;
+  e.from = selected->trajectory;
+  unsigned int along = selected->steps;
+  if (selected->steps > 1)
+    along = static_cast<unsigned int>(rng_.uniformInt(1, static_cast<int>(selected->steps)));
+  e.branch_step = selected->offset + along;
+  if (goal && rng_.uniform01() < goal_bias_ && goal->canSample())
+    goal->sampleGoal(e.target);
+  else
+    sampler_->sampleUniform(e.target);
+  if (!state_free_controls_)
+    stateAlong(*e.from, e.branch_step, e.branch, world);
+  sampleControl(e);
+  if (propagators_.size() > 1)  // the draws that follow before this one is added see the cell halved
+    subdivide(selected->cell);
+}
+
+void BatchPDST::subdivide(Cell* cell)
+{
+  cell->subdivide(projection_->getDimension());
+  std::vector<Segment*> inside;
+  inside.swap(cell->segments);
+  for (Segment* s : inside)
+    addSegment(s, cell);
+}
+
+void BatchPDST::propagate(Expansion& e, const ompl::control::SpaceInformation& world) const
+{
+  if (state_free_controls_)
+    stateAlong(*e.from, e.branch_step, e.branch, world);
+  const unsigned int dimensions = projection_->getDimension();
+  e.projections.resize(static_cast<size_t>(e.steps + 1) * dimensions);
+  const auto project = [&](const ompl::base::State* state, unsigned int step) {
+    projection_->project(state, Eigen::Map<Eigen::VectorXd>(e.projections.data() + static_cast<size_t>(step) * dimensions,
+                                                            dimensions));
+  };
+  project(e.branch, 0);
+  const size_t values = si_->getStateDimension();
+  const bool keeping = keeping_states_.load(std::memory_order_relaxed);
+  e.states.clear();
+  const auto keep = [&](const ompl::base::State* state) {
+    if (keeping)
+      e.states.insert(e.states.end(), stateValues(state), stateValues(state) + values);
+  };
+  // OMPL's propagateWhileValid, a step at a time, keeping each state's projection
+  e.valid_steps = 0;
+  const auto& propagator = *world.getStatePropagator();
+  const double step = world.getPropagationStepSize();
+  if (e.steps > 0)
+  {
+    propagator.propagate(e.branch, e.control, step, e.end);
+    if (world.isValid(e.end))
+    {
+      project(e.end, 1);
+      keep(e.end);
+      e.valid_steps = 1;
+      for (unsigned int i = 1; i < e.steps; ++i)
+      {
+        propagator.propagate(e.end, e.control, step, e.scratch);
+        if (!world.isValid(e.scratch))
+          break;
+        std::swap(e.end, e.scratch);
+        project(e.end, i + 1);
+        keep(e.end);
+        e.valid_steps = i + 1;
+      }
+    }
+  }
+  if (e.valid_steps == 0)
+    si_->copyState(e.end, e.branch);
+}
+
+bool BatchPDST::add(Expansion& e, ompl::base::Goal& goal, Progress& progress)
+{
+  if (e.valid_steps < siC_->getMinControlDuration())
+    return false;
+  auto trajectory = std::make_unique<Trajectory>();
+  trajectory->start = si_->cloneState(e.branch);
+  trajectory->end = si_->cloneState(e.end);
+  trajectory->control = siC_->cloneControl(e.control);
+  trajectory->steps = e.valid_steps;
+  trajectory->projections.assign(e.projections.begin(),
+                                 e.projections.begin() +
+                                     static_cast<std::ptrdiff_t>((e.valid_steps + 1) * projection_->getDimension()));
+  const size_t kept = static_cast<size_t>(e.valid_steps) * si_->getStateDimension();
+  if (e.states.size() >= kept && kept_bytes_ + kept * sizeof(double) <= kKeptStatesBudget)
+  {
+    trajectory->states.assign(e.states.begin(), e.states.begin() + static_cast<std::ptrdiff_t>(kept));
+    kept_bytes_ += kept * sizeof(double);
+  }
+  else if (e.states.size() >= kept)
+    keeping_states_.store(false, std::memory_order_relaxed);
+  trajectory->parent = e.from;
+  trajectory->branch_step = e.branch_step;
+  Trajectory* added = trajectory.get();
+  trajectories_.push_back(std::move(trajectory));
+
+  segments_.push_back(std::make_unique<Segment>());
+  Segment* segment = segments_.back().get();
+  segment->trajectory = added;
+  segment->steps = added->steps;
+  segment->priority = ++iteration_;
+  addSegment(segment, partition_.get());
+
+  double distance = 0.0;
+  if (progress.record(added, goal.isSatisfied(added->end, &distance), distance))
+    return true;
+  if (propagators_.size() == 1)  // as OMPL's PDST: the selected segment's cell halved after the addition
+    subdivide(e.selected->cell);
+  return false;
+}
+
+std::shared_ptr<ompl::control::PathControl> BatchPDST::pathTo(const Trajectory* end) const
+{
+  std::vector<const Trajectory*> chain;
+  for (const Trajectory* t = end; t; t = t->parent)
+    chain.push_back(t);
+  const double dt = siC_->getPropagationStepSize();
+  auto path = std::make_shared<ompl::control::PathControl>(
+      std::static_pointer_cast<ompl::control::SpaceInformation>(si_));
+  path->append(chain.back()->start);
+  // from each trajectory's start along it to where the next one branches off, then along the last to its end
+  for (size_t i = chain.size() - 1; i > 0; --i)
+  {
+    const Trajectory* along = chain[i];
+    const Trajectory* next = chain[i - 1];
+    if (along->parent)
+      path->append(next->start, along->control, next->branch_step * dt);
+  }
+  if (end->parent)
+    path->append(end->end, end->control, end->steps * dt);
+  return path;
+}
+
+ompl::base::PlannerStatus BatchPDST::solve(const ompl::base::PlannerTerminationCondition& ptc)
+{
+  checkValidity();
+  partition_->bounds = projection_->getBounds();
+  ompl::base::Goal* goal = pdef_->getGoal().get();
+  auto* goal_s = dynamic_cast<ompl::base::GoalSampleableRegion*>(goal);
+  if (!sampler_)
+    sampler_ = si_->allocStateSampler();
+  if (!control_sampler_)
+    control_sampler_ = siC_->allocControlSampler();
+
+  Progress progress;
+  if (last_goal_)
+  {
+    if (goal->isSatisfied(last_goal_->end, &progress.closest_distance))
+      return ompl::base::PlannerStatus::EXACT_SOLUTION;
+    progress.closest = last_goal_;
+  }
+  while (const ompl::base::State* start = pis_.nextStart())
+    addRoot(start);
+  if (heap_.empty())
+    return control_tree::invalidStart(*this);
+
+  const ExpansionPipeline pipeline(propagators_, interchangeable_worlds_);
+  std::vector<Expansion> slots(pipeline.slots());
+  for (auto& e : slots)
+  {
+    e.branch = si_->allocState();
+    e.target = si_->allocState();
+    e.control = siC_->allocControl();
+    e.end = si_->allocState();
+    e.scratch = si_->allocState();
+  }
+  ExpansionPipeline::Steps steps;
+  steps.window = [&] { return pipeline.window(trajectories_.size()); };
+  steps.draw = [&](size_t i, const ompl::control::SpaceInformation& world) { draw(slots[i], goal_s, world); };
+  steps.propagate = [&](size_t i, const ompl::control::SpaceInformation& world) { propagate(slots[i], world); };
+  steps.add = [&](size_t i) { return add(slots[i], *goal, progress); };
+  pipeline.run(steps, ptc);
+  for (auto& e : slots)
+  {
+    si_->freeState(e.branch);
+    si_->freeState(e.target);
+    siC_->freeControl(e.control);
+    si_->freeState(e.end);
+    si_->freeState(e.scratch);
+  }
+
+  const bool approximate = progress.solution == nullptr;
+  const Trajectory* end = progress.end();
+  OMPL_INFORM("%s: Created %u motions of %u segments", getName().c_str(),
+              static_cast<unsigned int>(trajectories_.size()), heap_.size());
+  if (!end)
+    return ompl::base::PlannerStatus::TIMEOUT;
+  last_goal_ = end;
+  pdef_->addSolutionPath(pathTo(end), approximate, progress.closest_distance, getName());
+  return {true, approximate};
+}
+
+void BatchPDST::getPlannerData(ompl::base::PlannerData& data) const
+{
+  ompl::base::Planner::getPlannerData(data);
+  const double dt = siC_->getPropagationStepSize();
+  if (last_goal_)
+    data.addGoalVertex(ompl::base::PlannerDataVertex(last_goal_->end));
+  // the vertices of OMPL's PDST: each motion's start and end; its edges but the root's zero-step ones
+  for (const auto& t : trajectories_)
+  {
+    if (!t->parent)
+    {
+      data.addStartVertex(ompl::base::PlannerDataVertex(t->end));
+      continue;
+    }
+    const ompl::base::PlannerDataVertex start(t->start), end(t->end);
+    if (data.hasControls())
+      data.addEdge(start, end, ompl::control::PlannerDataEdgeControl(t->control, t->steps * dt));
+    else
+      data.addEdge(start, end);
+    if (!t->parent->parent)
+      continue;
+    const ompl::base::PlannerDataVertex branch_from(t->parent->start);
+    if (data.hasControls())
+      data.addEdge(branch_from, start, ompl::control::PlannerDataEdgeControl(t->parent->control, t->branch_step * dt));
+    else
+      data.addEdge(branch_from, start);
+  }
+}
+
+}  // namespace ontological_planner::core
