@@ -6,7 +6,6 @@
 #include <ompl/tools/config/SelfConfig.h>
 
 #include <functional>
-#include <limits>
 #include <stdexcept>
 #include <utility>
 
@@ -113,7 +112,7 @@ void BatchRRT::propagate(Expansion& e, const ompl::control::SpaceInformation& pr
   }
 }
 
-bool BatchRRT::add(Expansion& e, ompl::base::Goal& goal, Motion*& solution, Motion*& closest, double& closest_distance,
+bool BatchRRT::add(Expansion& e, ompl::base::Goal& goal, control_tree::Progress<Motion>& progress,
                    std::vector<Motion*>& added)
 {
   const bool valid = e.valid_steps >= siC_->getMinControlDuration();
@@ -134,17 +133,7 @@ bool BatchRRT::add(Expansion& e, ompl::base::Goal& goal, Motion*& solution, Moti
     nn_->add(motion);
     added.push_back(motion);
     double distance = 0.0;
-    solved = goal.isSatisfied(motion->state, &distance);
-    if (solved)
-    {
-      solution = motion;
-      closest_distance = distance;
-    }
-    else if (distance < closest_distance)
-    {
-      closest_distance = distance;
-      closest = motion;
-    }
+    solved = progress.record(motion, goal.isSatisfied(motion->state, &distance), distance);
   }
   for (; s < e.states.size(); ++s)
     si_->freeState(e.states[s]);
@@ -179,9 +168,7 @@ ompl::base::PlannerStatus BatchRRT::solve(const ompl::base::PlannerTerminationCo
     e.control = siC_->allocControl();
     e.target = si_->allocState();
   }
-  Motion* solution = nullptr;
-  Motion* closest = nullptr;
-  double closest_distance = std::numeric_limits<double>::infinity();
+  control_tree::Progress<Motion> progress;
   std::vector<Motion*> added;  // the motions the expansions added, in order
   ExpansionPipeline::Steps steps;
   steps.window = [&] { return pipeline.window(nn_->size()); };
@@ -190,7 +177,7 @@ ompl::base::PlannerStatus BatchRRT::solve(const ompl::base::PlannerTerminationCo
     slots[i].drawn_after = added.size();
   };
   steps.propagate = [&](size_t i, const ompl::control::SpaceInformation& world) { propagate(slots[i], world); };
-  steps.add = [&](size_t i) { return add(slots[i], *goal, solution, closest, closest_distance, added); };
+  steps.add = [&](size_t i) { return add(slots[i], *goal, progress, added); };
   if (state_free_controls_ && pipeline.worlds() > 1)
     steps.revise = [&](size_t i) { return reviseNearest(slots[i], added); };
   const size_t revised = pipeline.run(steps, ptc);
@@ -206,13 +193,13 @@ ompl::base::PlannerStatus BatchRRT::solve(const ompl::base::PlannerTerminationCo
     si_->freeState(e.target);
   }
 
-  const bool approximate = solution == nullptr;
-  Motion* end = approximate ? closest : solution;
+  const bool approximate = progress.solution == nullptr;
+  Motion* end = progress.end();
   if (end == nullptr)
     return ompl::base::PlannerStatus::TIMEOUT;
   last_goal_motion_ = end;
   const auto path = control_tree::pathTo(std::static_pointer_cast<ompl::control::SpaceInformation>(si_), end);
-  pdef_->addSolutionPath(path, approximate, closest_distance, getName());
+  pdef_->addSolutionPath(path, approximate, progress.closest_distance, getName());
   OMPL_INFORM("%s: Created %u states (%zu expansions propagated again from a nearer state)", getName().c_str(),
               nn_->size(), revised);
   return {true, approximate};

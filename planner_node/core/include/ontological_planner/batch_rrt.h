@@ -1,6 +1,8 @@
 #ifndef ONTOLOGICAL_PLANNER_BATCH_RRT_H
 #define ONTOLOGICAL_PLANNER_BATCH_RRT_H
 
+#include "ontological_planner/control_tree.h"
+
 #include <ompl/base/Planner.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/control/ControlSampler.h>
@@ -77,7 +79,7 @@ private:
   /** Propagates e in the world of propagator (any thread). */
   void propagate(Expansion& e, const ompl::control::SpaceInformation& propagator) const;
   /** Adds e's valid states to the tree (and to added); the goal distance of the last; true when it satisfies the goal. */
-  bool add(Expansion& e, ompl::base::Goal& goal, Motion*& solution, Motion*& closest, double& closest_distance,
+  bool add(Expansion& e, ompl::base::Goal& goal, control_tree::Progress<Motion>& progress,
            std::vector<Motion*>& added);
   void freeMemory();
 
