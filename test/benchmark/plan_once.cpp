@@ -1,6 +1,8 @@
 // One planning run, in process (ROS-free): the unit of work of scripts/benchmark_suite.
-//   plan_once SCENE_YAML PLANNER knowledge|baseline SEED TIME_LIMIT [HEADING_BIAS|- [THREADS [PARALLEL_MODE]]]
-// ("-": the default heading bias; PARALLEL_MODE auto, race or one_tree as PlannerParameters::parallel_mode). Prints one JSON object with the run's figures; exit 0 whether solved or not, 1 when the run could not be
+//   plan_once SCENE_YAML PLANNER knowledge|baseline SEED TIME_LIMIT [HEADING_BIAS|- [THREADS [PARALLEL_MODE
+//             [NAME=VALUE ...]]]]
+// ("-": the default heading bias; PARALLEL_MODE auto, race or one_tree as PlannerParameters::parallel_mode; NAME=VALUE:
+// OMPL parameters of the planner, as PlannerParameters::ompl_parameters). Prints one JSON object with the run's figures; exit 0 whether solved or not, 1 when the run could not be
 // made (a broken scene, OWL or request: the message goes to stderr), 2 on bad arguments.
 #include "ontological_planner/motion_planner.h"
 #include "ontological_planner/prolog_reasoner.h"
@@ -9,6 +11,8 @@
 
 #include <cstdio>
 #include <string>
+#include <utility>
+#include <vector>
 
 using namespace ontological_planner::core;
 
@@ -43,11 +47,23 @@ std::string stepsJson(const PlanResult& result)
 
 int main(int argc, char** argv)
 {
-  if (argc < 6 || argc > 9)
+  if (argc < 6)
   {
     std::fprintf(stderr, "usage: plan_once SCENE_YAML PLANNER knowledge|baseline SEED TIME_LIMIT "
-                         "[HEADING_BIAS|- [THREADS [PARALLEL_MODE]]]\n");
+                         "[HEADING_BIAS|- [THREADS [PARALLEL_MODE [NAME=VALUE ...]]]]\n");
     return 2;
+  }
+  std::vector<std::pair<std::string, std::string>> ompl_parameters;
+  for (int i = 9; i < argc; ++i)
+  {
+    const std::string assignment = argv[i];
+    const auto equals = assignment.find('=');
+    if (equals == std::string::npos || equals == 0)
+    {
+      std::fprintf(stderr, "plan_once: an OMPL parameter is NAME=VALUE, not '%s'\n", argv[i]);
+      return 2;
+    }
+    ompl_parameters.emplace_back(assignment.substr(0, equals), assignment.substr(equals + 1));
   }
   const std::string mode = argv[3];
   if (mode != "knowledge" && mode != "baseline")
@@ -71,6 +87,7 @@ int main(int argc, char** argv)
       request.parameters.threads = static_cast<unsigned int>(std::stoul(argv[7]));
     if (argc >= 9)
       request.parameters.parallel_mode = argv[8];
+    request.parameters.ompl_parameters = ompl_parameters;
     MotionPlanner planner(scene, reasoner);
     const PlanResult r = planner.plan(request);
     if (!r.attempted)

@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <utility>
+#include <vector>
 
 namespace ontological_planner::core
 {
@@ -27,6 +28,7 @@ void BatchEST::clear()
 {
   ompl::control::EST::clear();
   control_sampler_.reset();
+  pending_.clear();
 }
 
 ompl::base::PlannerStatus BatchEST::solve(const ompl::base::PlannerTerminationCondition& ptc)
@@ -38,6 +40,7 @@ ompl::base::PlannerStatus BatchEST::solve(const ompl::base::PlannerTerminationCo
 
 void BatchEST::draw(Expansion& e, ompl::base::State* target, ompl::base::GoalSampleableRegion* goal)
 {
+  e.pending_in = nullptr;
   e.existing = selectMotion();
   if (goal && rng_.uniform01() < goalBias_ && goal->canSample())
     goal->sampleGoal(target);
@@ -48,10 +51,34 @@ void BatchEST::draw(Expansion& e, ompl::base::State* target, ompl::base::GoalSam
   }
   control_sampler_->sampleNext(e.control, e.existing->control, e.existing->state);
   e.steps = control_sampler_->sampleStepCount(siC_->getMinControlDuration(), siC_->getMaxControlDuration());
+  // the draws that follow before it is added weigh its cell as if it held the motion it will add (near it)
+  e.pending_in = cellOf(e.existing->state);
+  ++pending_[e.pending_in];
+  reweigh(e.pending_in);
+}
+
+BatchEST::GridCell* BatchEST::cellOf(const ompl::base::State* state) const
+{
+  ompl::Grid<MotionInfo>::Coord coord(projectionEvaluator_->getDimension());
+  projectionEvaluator_->computeCoordinates(state, coord);
+  return tree_.grid.getCell(coord);
+}
+
+void BatchEST::reweigh(GridCell* cell)
+{
+  const auto p = pending_.find(cell);
+  const double expected = static_cast<double>(cell->data.size()) + (p == pending_.end() ? 0.0 : p->second);
+  pdf_.update(cell->data.elem_, 1.0 / expected);
 }
 
 bool BatchEST::add(const Expansion& e, ompl::base::Goal& goal, Progress& progress)
 {
+  if (e.pending_in)
+  {
+    if (--pending_[e.pending_in] == 0)
+      pending_.erase(e.pending_in);
+    reweigh(e.pending_in);
+  }
   if (!e.existing || e.valid_steps < siC_->getMinControlDuration())
     return false;
   auto* motion = new Motion(siC_);
@@ -60,6 +87,8 @@ bool BatchEST::add(const Expansion& e, ompl::base::Goal& goal, Progress& progres
   motion->steps = e.valid_steps;
   motion->parent = e.existing;
   addMotion(motion);
+  if (!pending_.empty())
+    reweigh(cellOf(motion->state));
   double distance = 0.0;
   const bool solved = goal.isSatisfied(motion->state, &distance);
   return progress.record(motion, solved, distance);
@@ -103,6 +132,12 @@ ompl::base::PlannerStatus BatchEST::solveInPipeline(const ompl::base::PlannerTer
   };
   steps.add = [&](size_t i) { return add(slots[i], *goal, progress); };
   pipeline.run(steps, ptc);
+  std::vector<GridCell*> pending_in;  // the expansions in flight when the goal was reached: not added
+  for (const auto& [cell, expansions] : pending_)
+    pending_in.push_back(cell);
+  pending_.clear();
+  for (GridCell* cell : pending_in)
+    reweigh(cell);
   for (auto& e : slots)
   {
     siC_->freeControl(e.control);

@@ -8,6 +8,7 @@
 #include <ompl/control/SpaceInformation.h>
 #include <ompl/control/planners/est/EST.h>
 
+#include <map>
 #include <vector>
 
 namespace ontological_planner::core
@@ -20,7 +21,8 @@ namespace ontological_planner::core
  * other as OMPL's EST draws one (a motion of a grid cell, picked in inverse proportion to the cell's motions; a
  * target near it, or with the goal bias the goal's sample, which a single control sample does not use; a control
  * from the motion's state and a duration), each propagating its own while the others draw and add; the motions
- * join the grid in the order drawn, the run stopping at the first that reaches the goal. A draw follows the
+ * join the grid in the order drawn, the run stopping at the first that reaches the goal; until it is added, an
+ * expansion counts as a motion of the cell it starts from, whose weight the draws in flight see. A draw follows the
  * addition of the expansion a window before it (the pipeline's), so the same seed and number of propagators give
  * the same tree.
  */
@@ -46,6 +48,7 @@ private:
     unsigned int steps{0};
     ompl::base::State* end{nullptr};
     unsigned int valid_steps{0};  ///< steps propagated before the first invalid state
+    GridCell* pending_in{nullptr};  ///< the cell of existing, whose weight counts the expansion until it is added
   };
   using Progress = control_tree::Progress<Motion>;
 
@@ -57,6 +60,12 @@ private:
 
   std::vector<ompl::control::SpaceInformationPtr> propagators_;
   bool interchangeable_worlds_;
+  /** The grid cell of state. */
+  GridCell* cellOf(const ompl::base::State* state) const;
+  /** Weighs cell in inverse proportion to its motions and the expansions in flight from it. */
+  void reweigh(GridCell* cell);
+
+  std::map<GridCell*, unsigned int> pending_;  ///< expansions in flight per cell (several worlds)
   /// the controls of the draws, as the directed control sampler of OMPL's EST samples one (one sample, no target)
   ompl::control::ControlSamplerPtr control_sampler_;
 };
