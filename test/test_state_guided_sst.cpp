@@ -44,7 +44,7 @@ struct SSTProblem
     request.seed = seed;
     request.parameters.heading_bias = heading_bias;
     setUpPlanningProblem(*setup, request, [&](const ompl::control::SpaceInformationPtr& si) {
-      planner = std::make_shared<StateGuidedSST>(si, propagators);
+      planner = std::make_shared<StateGuidedSST>(si, propagators, true, !knowledge);  // as MotionPlanner makes it
       return planner;
     });
   }
@@ -101,6 +101,17 @@ TEST(StateGuidedSST, AMotionIntoAWitnessBallMustBeCheaperThanItsRepresentative)
   unpruned.planner->setPruningRadius(0.0);
   unpruned.setup->simpleSetup().solve(0.3);
   EXPECT_GT(unpruned.treeStates(), 10u);
+}
+
+TEST(StateGuidedSST, WithKnowledgeAMotionNearerTheGoalRepresentsTheBallOfACheaperState)
+{
+  // the whole space one witness ball again: with knowledge each motion that gets nearer the goal along the guidance
+  // takes the ball over from the cheaper state before it, so the tree grows toward the goal (the state it beat is
+  // removed once it is an inactive leaf, so the tree holds a path)
+  SSTProblem problem(paperRoom(), true, 1);
+  problem.planner->setPruningRadius(1e9);
+  problem.setup->simpleSetup().solve(0.3);
+  EXPECT_GT(problem.treeStates(), 3u);
 }
 
 TEST(StateGuidedSST, ItsParametersAreSetByName)

@@ -3,6 +3,7 @@
 #include "ontological_planner/control_tree.h"
 #include "ontological_planner/expansion_pipeline.h"
 
+#include <ompl/base/goals/GoalRegion.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/tools/config/SelfConfig.h>
 
@@ -176,6 +177,12 @@ bool StateGuidedSST::reviseSelection(Expansion& e)
   return true;
 }
 
+double StateGuidedSST::goalDistance(const ompl::base::Goal& goal, const ompl::base::State* state) const
+{
+  const auto* region = dynamic_cast<const ompl::base::GoalRegion*>(&goal);
+  return state_free_controls_ || !region ? 0.0 : region->distanceGoal(state);
+}
+
 bool StateGuidedSST::add(Expansion& e, ompl::base::Goal& goal, Progress& progress)
 {
   Motion* from = e.from;
@@ -189,7 +196,11 @@ bool StateGuidedSST::add(Expansion& e, ompl::base::Goal& goal, Progress& progres
     return dropped();
   const ompl::base::Cost cost = objective_->combineCosts(from->cost, objective_->motionCost(from->state, e.end));
   Witness* witness = witnessOf(e.end);
-  if (witness && !objective_->isCostBetterThan(cost, witness->representative->cost))
+  // with knowledge the goal distance follows the clearing plan: a motion that gets further along it than the
+  // witness's representative represents the witness even where it cost more
+  const double goal_distance = goalDistance(goal, e.end);
+  if (witness && !objective_->isCostBetterThan(cost, witness->representative->cost) &&
+      !(!state_free_controls_ && goal_distance < witness->representative->goal_distance))
     return dropped();
   auto* motion = new Motion;
   motion->state = si_->cloneState(e.end);
@@ -197,6 +208,7 @@ bool StateGuidedSST::add(Expansion& e, ompl::base::Goal& goal, Progress& progres
   motion->steps = e.valid_steps;
   motion->parent = from;  // the expansion's count among from's children is the motion's
   motion->cost = cost;
+  motion->goal_distance = goal_distance;
   nn_->add(motion);
   represent(witness, motion);
   double distance = 0.0;
@@ -230,6 +242,7 @@ ompl::base::PlannerStatus StateGuidedSST::solve(const ompl::base::PlannerTermina
     motion->control = siC_->allocControl();
     siC_->nullControl(motion->control);
     motion->cost = objective_->identityCost();
+    motion->goal_distance = goalDistance(*goal, motion->state);
     nn_->add(motion);
     represent(witnessOf(motion->state), motion);
   }

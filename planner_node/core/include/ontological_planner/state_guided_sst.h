@@ -25,8 +25,9 @@ namespace ontological_planner::core
  * duration, and propagates while valid; a motion of at least the shortest duration is kept up to its first
  * invalid state (OMPL's SST drops a motion that turns invalid midway, and samples controls without the state).
  * A kept motion enters the tree if no tree state lies within pruning_radius of its end (a new witness) or if it
- * reaches the witness's ball more cheaply than the witness's representative, which then turns inactive; inactive
- * leaves are removed. Costs are those of the problem's optimisation objective (path length unless set); the
+ * reaches the witness's ball more cheaply than the witness's representative, or, with knowledge, nearer the goal
+ * (the goal's distance follows the clearing plan, so a push that got further along it is not pruned for a cheaper
+ * state that did not), which then turns inactive; inactive leaves are removed. Costs are those of the problem's optimisation objective (path length unless set); the
  * search ends when a solution's cost satisfies it.
  *
  * With n propagators (one per thread of PlannerParameters::threads) the threads grow the one tree: each draws the
@@ -71,6 +72,7 @@ private:
     ompl::base::Cost cost;
     unsigned int children{0};
     bool inactive{false};
+    double goal_distance{0.0};  ///< with knowledge: the goal's distance of state (0 without)
   };
 
   /** A point of the sparse set and the tree state representing its ball (the cheapest that reached it). */
@@ -109,6 +111,8 @@ private:
   /** Judges e's motion against the witnesses and adds it; true when the search is over (the cost satisfied). */
   bool add(Expansion& e, ompl::base::Goal& goal, Progress& progress);
   Motion* selectNode(const ompl::base::State* target) const;
+  /** With knowledge the goal region's distance of state (the guidance's, which follows the clearing plan); 0 without. */
+  double goalDistance(const ompl::base::Goal& goal, const ompl::base::State* state) const;
   /** The witness whose ball holds state, or nullptr when none lies within pruning_radius. */
   Witness* witnessOf(const ompl::base::State* state) const;
   /** Makes motion the representative of witness (a new one at motion's state if witness is nullptr). */
