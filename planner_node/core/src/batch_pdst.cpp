@@ -288,13 +288,14 @@ bool BatchPDST::add(Expansion& e, ompl::base::Goal& goal, Progress& progress)
   trajectory->end = si_->cloneState(e.end);
   trajectory->control = siC_->cloneControl(e.control);
   trajectory->steps = e.valid_steps;
-  trajectory->projections.assign(e.projections.begin(),
-                                 e.projections.begin() +
-                                     static_cast<std::ptrdiff_t>((e.valid_steps + 1) * projection_->getDimension()));
+  // the slot's vectors move to the trajectory (under the order lock, no copy); its next propagation fills new ones
+  e.projections.resize(static_cast<size_t>(e.valid_steps + 1) * projection_->getDimension());
+  trajectory->projections.swap(e.projections);
   const size_t kept = static_cast<size_t>(e.valid_steps) * si_->getStateDimension();
   if (e.states.size() >= kept && kept_bytes_ + kept * sizeof(double) <= kKeptStatesBudget)
   {
-    trajectory->states.assign(e.states.begin(), e.states.begin() + static_cast<std::ptrdiff_t>(kept));
+    e.states.resize(kept);
+    trajectory->states.swap(e.states);
     kept_bytes_ += kept * sizeof(double);
   }
   else if (e.states.size() >= kept)

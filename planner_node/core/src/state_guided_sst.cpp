@@ -197,10 +197,9 @@ bool StateGuidedSST::add(Expansion& e, ompl::base::Goal& goal, Progress& progres
   const ompl::base::Cost cost = objective_->combineCosts(from->cost, objective_->motionCost(from->state, e.end));
   Witness* witness = witnessOf(e.end);
   // with knowledge the goal distance follows the clearing plan: a motion that gets further along it than the
-  // witness's representative represents the witness even where it cost more
-  const double goal_distance = goalDistance(goal, e.end);
+  // witness's representative represents the witness even where it cost more (asked only where cost does not decide)
   if (witness && !objective_->isCostBetterThan(cost, witness->representative->cost) &&
-      !(!state_free_controls_ && goal_distance < witness->representative->goal_distance))
+      !(!state_free_controls_ && goalDistance(goal, e.end) < witness->representative->goal_distance))
     return dropped();
   auto* motion = new Motion;
   motion->state = si_->cloneState(e.end);
@@ -208,12 +207,13 @@ bool StateGuidedSST::add(Expansion& e, ompl::base::Goal& goal, Progress& progres
   motion->steps = e.valid_steps;
   motion->parent = from;  // the expansion's count among from's children is the motion's
   motion->cost = cost;
-  motion->goal_distance = goal_distance;
   nn_->add(motion);
   represent(witness, motion);
   double distance = 0.0;
   const auto si = std::static_pointer_cast<ompl::control::SpaceInformation>(si_);
-  if (goal.isSatisfied(motion->state, &distance))
+  const bool satisfied = goal.isSatisfied(motion->state, &distance);  // its distance is the goal region's
+  motion->goal_distance = state_free_controls_ ? 0.0 : distance;
+  if (satisfied)
   {
     if (objective_->isCostBetterThan(cost, progress.solution_cost))
     {
