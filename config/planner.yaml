@@ -11,10 +11,10 @@
 #   threads            threads of a request, each with its own ODE world; 1 (the default): same seed, same
 #                      tree. More: as parallel_mode says
 #   parallel_mode      how more threads plan: one_tree (any planner): one tree whose expansions the threads
-#                      propagate at once, same seed and threads, same tree (RRT and SST without knowledge:
-#                      the tree of one thread, whatever the threads); race: instances with seeds seed,
+#                      propagate at once, same seed and threads, same tree (RRT, SST and PDST without
+#                      knowledge: the tree of one thread, whatever the threads); race: instances with seeds seed,
 #                      seed + 1, ... race, the first exact, re-simulated solution wins and the response names its
 #                      seed (threads=1 with that seed gives the same answer again); auto (the default): one_tree
-#                      for KPIECE1, RRT, SST and EST, race for PDST (the faster for it on the benchmark)
+#                      but for PDST with knowledge, which races (the faster for each on the benchmark)
 #   ompl_parameters    OMPL parameters of the planner by name, e.g. {range: "0.5"} (a request may add more)
 {}

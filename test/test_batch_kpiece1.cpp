@@ -174,7 +174,7 @@ TEST(ParallelMode, RaceAnswersWithTheWinnersSeedAndItsTreeOfOneThread)
   }
 }
 
-TEST(ParallelMode, UnknownModesAreRefusedAndAutoRacesPDSTAlone)
+TEST(ParallelMode, UnknownModesAreRefusedAndAutoRacesPDSTWithKnowledgeAlone)
 {
   MotionPlanner planner(paperRoom(), reasoner());
   const auto unknown = planner.plan(twoThreads("KPIECE1", "fastest", 1));
@@ -187,12 +187,16 @@ TEST(ParallelMode, UnknownModesAreRefusedAndAutoRacesPDSTAlone)
     request.use_knowledge = true;
     EXPECT_TRUE(planner.plan(request).success) << mode;
   }
-  EXPECT_TRUE(growsOneTree("RRT", "auto"));
-  EXPECT_TRUE(growsOneTree("KPIECE1", "auto"));
-  EXPECT_TRUE(growsOneTree("SST", "auto"));
-  EXPECT_FALSE(growsOneTree("PDST", "auto"));
-  EXPECT_TRUE(growsOneTree("EST", "auto"));
-  EXPECT_TRUE(growsOneTree("KPIECE1", "one_tree"));
-  EXPECT_TRUE(growsOneTree("PDST", "one_tree"));
-  EXPECT_FALSE(growsOneTree("RRT", "race"));
+  for (const bool knowledge : {true, false})
+  {
+    EXPECT_TRUE(growsOneTree("RRT", "auto", knowledge));
+    EXPECT_TRUE(growsOneTree("KPIECE1", "auto", knowledge));
+    EXPECT_TRUE(growsOneTree("SST", "auto", knowledge));
+    EXPECT_TRUE(growsOneTree("EST", "auto", knowledge));
+    EXPECT_TRUE(growsOneTree("KPIECE1", "one_tree", knowledge));
+    EXPECT_TRUE(growsOneTree("PDST", "one_tree", knowledge));
+    EXPECT_FALSE(growsOneTree("RRT", "race", knowledge));
+  }
+  EXPECT_FALSE(growsOneTree("PDST", "auto", true));
+  EXPECT_TRUE(growsOneTree("PDST", "auto", false));
 }

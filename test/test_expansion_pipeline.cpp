@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <chrono>
 #include <memory>
 #include <stdexcept>
@@ -188,27 +190,70 @@ TEST(ExpansionPipeline, AStepThatThrowsInAnyThreadEndsTheRunWithItsError)
   }
 }
 
-TEST(ExpansionPipeline, ARevisedExpansionIsPropagatedAgainRightBeforeItIsAdded)
+TEST(ExpansionPipeline, ARevisedExpansionIsPropagatedAgainBeforeItIsAdded)
 {
-  // a planner that redraws every fifth expansion when its turn to be added comes
+  // a planner that redraws every fifth expansion when its turn to be added comes, and is asked again after the
+  // propagation again (nothing changed then)
+  const auto si = worlds(2);
+  for (const bool within_window : {false, true})
+  {
+    const std::string what = within_window ? "within the window" : "eager";
+    const ExpansionPipeline pipeline(si, true);
+    Recorder recorder(si, 3, 200);
+    auto steps = recorder.steps();
+    steps.revise_within_window = within_window;
+    std::vector<size_t> revised;
+    steps.revise = [&](size_t slot) {
+      const size_t k = recorder.in_slot[slot];
+      const bool again = k % 5 == 0 && std::count(revised.begin(), revised.end(), k) == 0;
+      revised.push_back(k);
+      return again;
+    };
+    pipeline.run(steps, recorder.allDrawn());
+    ASSERT_EQ(recorder.added.size(), 200u) << what;
+    std::vector<size_t> expected;
+    for (size_t k = 0; k < 200; ++k)
+    {
+      expected.insert(expected.end(), k % 5 == 0 ? 2 : 1, k);
+      EXPECT_EQ(recorder.added[k], k) << what;
+      EXPECT_EQ(recorder.propagations[k], k % 5 == 0 ? 2 : 1) << what << ", expansion " << k;
+      if (within_window)  // draw k follows the addition of k - 3
+        EXPECT_GE(recorder.added_before_draw[k] + 3, k + 1) << what << ", draw " << k;
+      else  // the draws no longer follow the window: only a free slot
+        EXPECT_GE(recorder.added_before_draw[k] + pipeline.slots(), k + 1) << what << ", draw " << k;
+    }
+    EXPECT_EQ(revised, expected) << what << ": each expansion revised right before its addition, and after its "
+                                             "propagation again";
+  }
+}
+
+TEST(ExpansionPipeline, AnExpansionDrawnAgainAheadOfItsTurnIsPropagatedAgainOnce)
+{
+  // a planner that draws every seventh expansion again once it is drawn: propagated again while a thread waits for
+  // an earlier one, or else at its turn
   const auto si = worlds(2);
   const ExpansionPipeline pipeline(si, true);
-  Recorder recorder(si, 1, 200);
+  Recorder recorder(si, 4, 300);
   auto steps = recorder.steps();
-  std::vector<size_t> revised;
-  steps.revise = [&](size_t slot) {
-    revised.push_back(recorder.in_slot[slot]);
-    return recorder.in_slot[slot] % 5 == 0;
+  std::vector<bool> drawn_again(300, false);
+  const auto draw = steps.draw;
+  steps.draw = [&](size_t slot, const ompl::control::SpaceInformation& world) {
+    draw(slot, world);
+    drawn_again[recorder.in_slot[slot]] = recorder.in_slot[slot] % 7 == 3;
   };
+  steps.revise = [&](size_t slot) {
+    const bool again = drawn_again[recorder.in_slot[slot]];
+    drawn_again[recorder.in_slot[slot]] = false;
+    return again;
+  };
+  steps.revise_within_window = true;
+  steps.revise_ahead = steps.revise;
   pipeline.run(steps, recorder.allDrawn());
-  ASSERT_EQ(recorder.added.size(), 200u);
-  EXPECT_EQ(revised, recorder.added) << "each expansion revised once, right before its addition";
-  for (size_t k = 0; k < 200; ++k)
+  ASSERT_EQ(recorder.added.size(), 300u);
+  for (size_t k = 0; k < 300; ++k)
   {
     EXPECT_EQ(recorder.added[k], k);
-    EXPECT_EQ(recorder.propagations[k], k % 5 == 0 ? 2 : 1) << "expansion " << k;
-    // the draws no longer follow the window: only a free slot
-    EXPECT_GE(recorder.added_before_draw[k] + pipeline.slots(), k + 1) << "draw " << k;
+    EXPECT_EQ(recorder.propagations[k], k % 7 == 3 ? 2 : 1) << "expansion " << k;
   }
 }
 

@@ -18,7 +18,107 @@ namespace ontological_planner::core
 {
 double BatchPDST::Segment::score() const { return priority / cell->volume; }
 
-bool BatchPDST::LowerScore::operator()(const Segment* a, const Segment* b) const { return a->score() < b->score(); }
+void BatchPDST::SegmentHeap::place(size_t position, Segment* segment)
+{
+  segments_[position] = segment;
+  segment->heap_position = position;
+}
+
+void BatchPDST::SegmentHeap::insert(Segment* segment)
+{
+  segments_.push_back(segment);
+  segment->heap_position = segments_.size() - 1;
+  up(segment->heap_position);
+}
+
+void BatchPDST::SegmentHeap::update(Segment* segment)
+{
+  // as OMPL's BinaryHeap::update: up from the segment's position, then down from that same position
+  const size_t position = segment->heap_position;
+  up(position);
+  down(position);
+}
+
+void BatchPDST::SegmentHeap::up(size_t position)
+{
+  Segment* moving = segments_[position];
+  size_t child = position;
+  while (child > 0)
+  {
+    const size_t parent = (child - 1) / 2;
+    if (!(moving->score() < segments_[parent]->score()))
+      break;
+    place(child, segments_[parent]);
+    child = parent;
+  }
+  if (child != position)
+    place(child, moving);
+}
+
+void BatchPDST::SegmentHeap::down(size_t position)
+{
+  // OMPL's BinaryHeap::percolateDown: the right child unless the left is strictly lower, a lone left child last
+  const size_t n = segments_.size();
+  Segment* moving = segments_[position];
+  size_t parent = position;
+  size_t child = (position + 1) * 2;
+  while (child < n)
+  {
+    if (segments_[child - 1]->score() < segments_[child]->score())
+      --child;
+    if (!(segments_[child]->score() < moving->score()))
+      break;
+    place(parent, segments_[child]);
+    parent = child;
+    child = (child + 1) * 2;
+  }
+  if (child == n && segments_[child - 1]->score() < moving->score())
+  {
+    place(parent, segments_[child - 1]);
+    parent = child - 1;
+  }
+  if (parent != position)
+    place(parent, moving);
+}
+
+const BatchPDST::Segment* BatchPDST::SegmentHeap::topOnce(const std::vector<Halving>& halvings) const
+{
+  // best first down the heap: a halving only raises a score and a segment's score is at most its descendants', so
+  // the search ends at the first score no lower than the best found
+  const auto later = [](const std::pair<double, size_t>& a, const std::pair<double, size_t>& b) { return a > b; };
+  open_.assign(1, {segments_.front()->score(), 0});
+  const Segment* best = nullptr;
+  double best_score = 0.0;
+  while (!open_.empty())
+  {
+    std::pop_heap(open_.begin(), open_.end(), later);
+    const auto [score, position] = open_.back();
+    open_.pop_back();
+    if (best && score >= best_score)
+      break;
+    const Segment* segment = segments_[position];
+    double priority = segment->priority;
+    double volume = segment->cell->volume;
+    for (const auto& h : halvings)
+    {
+      if (segment == h.selected)
+        priority = priority * 2.0 + 1.0;
+      if (segment->cell == h.cell)
+        volume *= 0.5;
+    }
+    if (!best || priority / volume < best_score)
+    {
+      best = segment;
+      best_score = priority / volume;
+    }
+    for (size_t child = 2 * position + 1; child <= 2 * position + 2 && child < segments_.size(); ++child)
+    {
+      open_.emplace_back(segments_[child]->score(), child);
+      std::push_heap(open_.begin(), open_.end(), later);
+    }
+  }
+  return best;
+}
 
 BatchPDST::Cell::Cell(double volume, ompl::base::RealVectorBounds bounds, unsigned int split_dimension)
   : volume(volume), split_dimension(split_dimension), bounds(std::move(bounds))
@@ -59,6 +159,7 @@ BatchPDST::BatchPDST(const ompl::control::SpaceInformationPtr& si,
   , propagators_(ExpansionPipeline::worldsOf(si, std::move(propagators), "BatchPDST"))
   , interchangeable_worlds_(interchangeable_worlds)
   , state_free_controls_(state_free_controls)
+  , one_world_tree_(propagators_.size() > 1 && interchangeable_worlds && state_free_controls)
 {
   specs_.approximateSolutions = true;
   declareParam<double>("goal_bias", this, &BatchPDST::setGoalBias, &BatchPDST::getGoalBias, "0.:.05:1.");
@@ -122,17 +223,17 @@ BatchPDST::Trajectory* BatchPDST::addRoot(const ompl::base::State* state)
   Segment* segment = segments_.back().get();
   segment->trajectory = root.get();
   partition_->add(segment);  // as OMPL's PDST: the root cell, without stabbing
-  segment->heap_element = heap_.insert(segment);
+  heap_.insert(segment);
   trajectories_.push_back(std::move(root));
   return trajectories_.back().get();
 }
 
 void BatchPDST::updateHeap(Segment* segment)
 {
-  if (segment->heap_element)
-    heap_.update(segment->heap_element);
+  if (segment->heap_position != Segment::kNotInHeap)
+    heap_.update(segment);
   else
-    segment->heap_element = heap_.insert(segment);
+    heap_.insert(segment);
 }
 
 void BatchPDST::addSegment(Segment* segment, Cell* cell)
@@ -202,26 +303,120 @@ void BatchPDST::sampleControl(Expansion& e)
   e.steps = control_sampler_->sampleStepCount(siC_->getMinControlDuration(), siC_->getMaxControlDuration());
 }
 
-void BatchPDST::draw(Expansion& e, ompl::base::GoalSampleableRegion* goal, const ompl::control::SpaceInformation& world)
+void BatchPDST::select(Expansion& e)
 {
-  Segment* selected = heap_.top()->data;
+  Segment* selected = heap_.top();
   selected->priority = selected->priority * 2.0 + 1.0;
-  heap_.update(selected->heap_element);
+  heap_.update(selected);
   e.selected = selected;
-  e.from = selected->trajectory;
-  unsigned int along = selected->steps;
-  if (selected->steps > 1)
-    along = static_cast<unsigned int>(rng_.uniformInt(1, static_cast<int>(selected->steps)));
-  e.branch_step = selected->offset + along;
-  if (goal && rng_.uniform01() < goal_bias_ && goal->canSample())
+}
+
+BatchPDST::Branch BatchPDST::drawAlong(const Segment& segment, ompl::base::GoalSampleableRegion* goal,
+                                       bool& goal_target, RandomStream& random) const
+{
+  // OMPL's uniformInt and the goal bias's number: one uniform number each
+  unsigned int along = segment.steps;
+  if (segment.steps > 1)
+  {
+    along = static_cast<unsigned int>(random.rng.uniformInt(1, static_cast<int>(segment.steps)));
+    ++random.count;
+  }
+  goal_target = false;
+  if (goal)
+  {
+    goal_target = random.rng.uniform01() < goal_bias_ && goal->canSample();
+    ++random.count;
+  }
+  return {segment.trajectory, segment.offset + along};
+}
+
+void BatchPDST::sampleTarget(Expansion& e, ompl::base::GoalSampleableRegion* goal)
+{
+  if (e.goal_target)
     goal->sampleGoal(e.target);
   else
     sampler_->sampleUniform(e.target);
+}
+
+void BatchPDST::draw(Expansion& e, ompl::base::GoalSampleableRegion* goal,
+                     const ompl::control::SpaceInformation& world)
+{
+  e.propagate_again = false;
+  e.cut_short.store(false, std::memory_order_relaxed);
+  if (one_world_tree_)
+  {
+    // the segment the expansions in flight will leave on top: each halves its segment's cell, and those not
+    // selected yet double their segment's priority (their new motions are not known)
+    halvings_.clear();
+    for (const Expansion* f : in_flight_)
+      halvings_.push_back(f->selected ? SegmentHeap::Halving{f->selected->cell, nullptr}
+                                      : SegmentHeap::Halving{f->predicted->cell, f->predicted});
+    e.predicted = heap_.topOnce(halvings_);
+    e.selected = nullptr;
+    static_cast<Branch&>(e) = drawAlong(*e.predicted, goal, e.goal_target, random_);
+    e.count_after = random_.count;
+    in_flight_.push_back(&e);
+    if (in_flight_.size() == 1)
+      selectInOrder(e, goal);
+  }
+  else
+  {
+    select(e);
+    static_cast<Branch&>(e) = drawAlong(*e.selected, goal, e.goal_target, random_);
+    sampleTarget(e, goal);
+  }
   if (!state_free_controls_)
     stateAlong(*e.from, e.branch_step, e.branch, world);
   sampleControl(e);
-  if (propagators_.size() > 1)  // the draws that follow before this one is added see the cell halved
-    subdivide(selected->cell);
+  if (propagators_.size() > 1 && !one_world_tree_)  // the draws that follow before this one is added see it halved
+    subdivide(e.selected->cell);
+}
+
+void BatchPDST::redraw(Expansion& e, const Branch& branch)
+{
+  const Branch& drawn = e.propagate_again ? e.redrawn : static_cast<const Branch&>(e);
+  if (branch == drawn)
+    return;
+  e.redrawn = branch;
+  e.propagate_again = true;
+  e.cut_short.store(true, std::memory_order_relaxed);
+}
+
+void BatchPDST::selectInOrder(Expansion& e, ompl::base::GoalSampleableRegion* goal)
+{
+  select(e);
+  bool goal_target = false;
+  const Branch in_order = drawAlong(*e.selected, goal, goal_target, *in_order_);
+  e.goal_target = goal_target;
+  sampleTarget(e, goal);
+  const bool as_drawn = e.selected == e.predicted && in_order_->count == e.count_after;
+  redraw(e, in_order);
+  if (as_drawn)
+    return;
+  // the draws in flight after e were predicted from another selection or random numbers: predicted again from e's,
+  // with the random numbers that follow e's in one world's order
+  RandomStream ahead = *in_order_;
+  halvings_.assign(1, {e.selected->cell, nullptr});
+  for (size_t i = 1; i < in_flight_.size(); ++i)
+  {
+    Expansion& f = *in_flight_[i];
+    f.predicted = heap_.topOnce(halvings_);
+    bool goal_target_f = false;
+    redraw(f, drawAlong(*f.predicted, goal, goal_target_f, ahead));
+    f.count_after = ahead.count;
+    halvings_.push_back({f.predicted->cell, f.predicted});
+  }
+  random_ = ahead;
+}
+
+bool BatchPDST::takeRedrawn(Expansion& e)
+{
+  if (!e.propagate_again)
+    return false;
+  static_cast<Branch&>(e) = e.redrawn;
+  e.propagate_again = false;
+  e.cut_short.store(false, std::memory_order_relaxed);
+  return true;
 }
 
 void BatchPDST::subdivide(Cell* cell)
@@ -263,7 +458,7 @@ void BatchPDST::propagate(Expansion& e, const ompl::control::SpaceInformation& w
       project(e.end, 1);
       keep(e.end);
       e.valid_steps = 1;
-      for (unsigned int i = 1; i < e.steps; ++i)
+      for (unsigned int i = 1; i < e.steps && !e.cut_short.load(std::memory_order_relaxed); ++i)
       {
         propagator.propagate(e.end, e.control, step, e.scratch);
         if (!world.isValid(e.scratch))
@@ -279,7 +474,19 @@ void BatchPDST::propagate(Expansion& e, const ompl::control::SpaceInformation& w
     si_->copyState(e.end, e.branch);
 }
 
-bool BatchPDST::add(Expansion& e, ompl::base::Goal& goal, Progress& progress)
+bool BatchPDST::add(Expansion& e, ompl::base::Goal& goal, ompl::base::GoalSampleableRegion* goal_s,
+                    Progress& progress)
+{
+  if (!one_world_tree_)
+    return addMotion(e, goal, progress);
+  in_flight_.pop_front();
+  const bool reached = addMotion(e, goal, progress);
+  if (!reached && !in_flight_.empty() && !in_flight_.front()->selected)
+    selectInOrder(*in_flight_.front(), goal_s);
+  return reached;
+}
+
+bool BatchPDST::addMotion(Expansion& e, ompl::base::Goal& goal, Progress& progress)
 {
   if (e.valid_steps < siC_->getMinControlDuration())
     return false;
@@ -315,7 +522,7 @@ bool BatchPDST::add(Expansion& e, ompl::base::Goal& goal, Progress& progress)
   double distance = 0.0;
   if (progress.record(added, goal.isSatisfied(added->end, &distance), distance))
     return true;
-  if (propagators_.size() == 1)  // as OMPL's PDST: the selected segment's cell halved after the addition
+  if (propagators_.size() == 1 || one_world_tree_)  // as OMPL's PDST: the selected segment's cell halved after the addition
     subdivide(e.selected->cell);
   return false;
 }
@@ -375,12 +582,27 @@ ompl::base::PlannerStatus BatchPDST::solve(const ompl::base::PlannerTerminationC
     e.end = si_->allocState();
     e.scratch = si_->allocState();
   }
+  in_flight_.clear();
+  if (one_world_tree_)
+    in_order_ = random_;
   ExpansionPipeline::Steps steps;
-  steps.window = [&] { return pipeline.window(trajectories_.size()); };
+  if (one_world_tree_)  // the expansions in flight, each drawn from the segment those before it leave on top
+    steps.window = [&] { return kOneWorldTreeInFlightPerWorld * pipeline.worlds(); };
+  else
+    steps.window = [&] { return pipeline.window(trajectories_.size()); };
   steps.draw = [&](size_t i, const ompl::control::SpaceInformation& world) { draw(slots[i], goal_s, world); };
   steps.propagate = [&](size_t i, const ompl::control::SpaceInformation& world) { propagate(slots[i], world); };
-  steps.add = [&](size_t i) { return add(slots[i], *goal, progress); };
-  pipeline.run(steps, ptc);
+  steps.add = [&](size_t i) { return add(slots[i], *goal, goal_s, progress); };
+  if (one_world_tree_)
+  {
+    steps.revise = [&](size_t i) { return takeRedrawn(slots[i]); };
+    steps.revise_within_window = true;
+    steps.revise_ahead = steps.revise;
+  }
+  const size_t drawn_again = pipeline.run(steps, ptc);
+  in_flight_.clear();
+  if (one_world_tree_)  // the draws after the goal were not one world's
+    random_ = *in_order_;
   for (auto& e : slots)
   {
     si_->freeState(e.branch);
@@ -392,8 +614,8 @@ ompl::base::PlannerStatus BatchPDST::solve(const ompl::base::PlannerTerminationC
 
   const bool approximate = progress.solution == nullptr;
   const Trajectory* end = progress.end();
-  OMPL_INFORM("%s: Created %u motions of %u segments", getName().c_str(),
-              static_cast<unsigned int>(trajectories_.size()), heap_.size());
+  OMPL_INFORM("%s: Created %u motions of %u segments (%zu expansions drawn again)", getName().c_str(),
+              static_cast<unsigned int>(trajectories_.size()), static_cast<unsigned int>(heap_.size()), drawn_again);
   if (!end)
     return ompl::base::PlannerStatus::TIMEOUT;
   last_goal_ = end;

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <exception>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 #include <utility>
@@ -100,17 +101,23 @@ private:
           pause(spins);
           lock.lock();
         }
-        if (stopping_ || !addUpTo(drawn_, world))
+        std::optional<size_t> again;
+        if (stopping_ || !addUpTo(drawn_, again))
           return;
-        if (ptc_)
+        if (again)
+          slot = *again;  // a revised draw, propagated again by this thread while the others go on
+        else
         {
-          stopping_ = true;
-          return;
+          if (ptc_)
+          {
+            stopping_ = true;
+            return;
+          }
+          slot = drawn_ % slots_;
+          steps_.draw(slot, world);
+          slot_states_[slot].store(kInFlight, std::memory_order_relaxed);
+          ++drawn_;
         }
-        slot = drawn_ % slots_;
-        steps_.draw(slot, world);
-        slot_states_[slot].store(kInFlight, std::memory_order_relaxed);
-        ++drawn_;
       }
       try
       {
@@ -125,8 +132,28 @@ private:
     }
   }
 
+  /** While the expansion to add next is in flight: a propagated one after it that the planner drew again ahead of
+   * its turn (again: its slot, in flight again); false if none. */
+  bool revisedAhead(std::optional<size_t>& again)
+  {
+    if (!steps_.revise_ahead)
+      return false;
+    for (size_t k = added_ + 1; k < drawn_; ++k)
+    {
+      const size_t slot = k % slots_;
+      if (slot_states_[slot].load(std::memory_order_acquire) == kPropagated && steps_.revise_ahead(slot))
+      {
+        slot_states_[slot].store(kInFlight, std::memory_order_relaxed);
+        ++revised_;
+        again = slot;
+        return true;
+      }
+    }
+    return false;
+  }
+
   /** Adds a propagated slot's expansion, propagated again in world first if the planner revises its draw; true
-   * when it reaches the goal. Under the order lock (or after the threads). */
+   * when it reaches the goal. After the threads. */
   bool revisedAndAdded(size_t slot, const ompl::control::SpaceInformation& world)
   {
     if (steps_.revise && steps_.revise(slot))
@@ -138,14 +165,15 @@ private:
   }
 
   /** Adds, in order, the expansions the draw of expansion k follows; false when the run is to stop. Holds the
-   * order lock; waits for expansions other threads still propagate; an expansion whose draw the planner revises
-   * is propagated again in world. */
-  bool addUpTo(size_t k, const ompl::control::SpaceInformation& world)
+   * order lock; waits for expansions other threads still propagate; stops at an expansion whose draw the planner
+   * revises, to be propagated again (again: its slot, in flight again) before it is added. */
+  bool addUpTo(size_t k, std::optional<size_t>& again)
   {
     // with revised draws the tree does not depend on when a draw happens: every propagated expansion is added
     // as soon as those before it are, and a draw waits for a free slot only
     const bool revised = static_cast<bool>(steps_.revise);
-    const size_t window = revised ? slots_ : std::clamp<size_t>(steps_.window(), 1, slots_);
+    const size_t window =
+        revised && !steps_.revise_within_window ? slots_ : std::clamp<size_t>(steps_.window(), 1, slots_);
     for (; added_ < k; ++added_)
     {
       const size_t slot = added_ % slots_;
@@ -154,6 +182,8 @@ private:
       for (unsigned int spins = 0; (state = slot_states_[slot].load(std::memory_order_acquire)) == kInFlight;)
       {
         if (!needed)
+          return true;
+        if (revisedAhead(again))
           return true;
         pause(spins);
       }
@@ -164,7 +194,14 @@ private:
         stopping_ = true;
         return false;
       }
-      if (revisedAndAdded(slot, world))
+      if (steps_.revise && steps_.revise(slot))
+      {
+        slot_states_[slot].store(kInFlight, std::memory_order_relaxed);
+        ++revised_;
+        again = slot;
+        return true;
+      }
+      if (steps_.add(slot))
       {
         ++added_;
         reached_ = true;

@@ -77,10 +77,11 @@ const std::vector<std::string>& parallelModes()
   return modes;
 }
 
-bool growsOneTree(const std::string& planner, const std::string& parallel_mode)
+bool growsOneTree(const std::string& planner, const std::string& parallel_mode, bool use_knowledge)
 {
-  // PDST's one tree needs more states than one thread's where its times vary most (RESULTS.md "Scale and speed")
-  return parallel_mode == "one_tree" || (parallel_mode == "auto" && planner != "PDST");
+  // PDST's one tree with knowledge needs more states than one thread's where its times vary most (RESULTS.md
+  // "Scale and speed"); without, it is one thread's tree
+  return parallel_mode == "one_tree" || (parallel_mode == "auto" && (planner != "PDST" || !use_knowledge));
 }
 
 ompl::base::PlannerPtr createPlanner(const std::string& name, const ompl::control::SpaceInformationPtr& si,
@@ -185,7 +186,7 @@ PlanResult MotionPlanner::plan(const PlanRequest& request)
       return result;
     // one tree whose expansions `threads` worlds propagate at once (parallel_mode), or `threads` racing
     // instances: instance i plans with seed + i, each problem set up after its seed
-    const bool batched = growsOneTree(request.planner, request.parameters.parallel_mode);
+    const bool batched = growsOneTree(request.planner, request.parameters.parallel_mode, request.use_knowledge);
     const unsigned int instances = batched ? 1 : threads;
     // with more than one thread a batch planner's threads propagate in worlds of their own: its own world's
     // instantiator then caches kappa as the tree meets situations, not as the threads happen to propagate

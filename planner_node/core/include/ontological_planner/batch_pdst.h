@@ -9,10 +9,13 @@
 #include <ompl/control/ControlSampler.h>
 #include <ompl/control/PathControl.h>
 #include <ompl/control/SpaceInformation.h>
-#include <ompl/datastructures/BinaryHeap.h>
+#include <ompl/util/RandomNumbers.h>
 
 #include <atomic>
+#include <cstdint>
+#include <deque>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace ontological_planner::core
@@ -32,11 +35,16 @@ namespace ontological_planner::core
  * one world it grows OMPL's PDST tree, state for state.
  *
  * With n propagators (one per thread of PlannerParameters::threads) the threads grow the one tree
- * (ExpansionPipeline): each draws the next expansion (segment, state along it, target, and where controls do not
- * depend on the state the control and duration), propagates it in its world while the others draw and add, and the
- * motions join the tree, each followed by its subdivision, in the order drawn; a draw follows the addition of the
- * expansion a window before it, so the same seed and number of propagators give the same tree. Where the controls
- * depend on the state (knowledge), the draw reaches the state along the segment and samples the control from it.
+ * (ExpansionPipeline). Where the controls do not depend on the state (the baseline) and the worlds are
+ * interchangeable, it is the tree of one world, with two expansions in flight: while one is propagated the next is
+ * drawn from the segment that its addition will leave on top, predicted (the selected segment's cell halved, the
+ * new motion not known yet); the addition then selects the segment on top as one world does, and where that is
+ * another (the new motion took the top, about 2-14 % of the draws on the suite's scenes) the draw is made again
+ * from the same random numbers and propagated again, the first propagation cut short. Otherwise each thread draws
+ * the next expansion (segment, state along it, control and duration; where the controls depend on the state,
+ * knowledge, from the state along the segment, reached in the drawing thread's world), the draw halving the
+ * selected cell for the draws in flight, and the motions join the tree in the order drawn, a draw following the
+ * addition of the expansion a window before it: the same seed and number of propagators give the same tree.
  */
 class BatchPDST : public ompl::base::Planner
 {
@@ -52,6 +60,9 @@ public:
   /** \brief Bytes of the states along the motions a planner keeps, so that an expansion starting along a motion
    * copies its state instead of propagating to it; beyond it the motions keep their projections only. */
   static constexpr size_t kKeptStatesBudget = size_t{128} << 20;
+  /** Expansions in flight at most per world in one world's tree with several worlds (2 worlds without knowledge
+   * on weak_push, chain_3, scale_256, 2 seeds each: 1.50-1.77x one world's speed with 3, 1.40-1.67x with 1.5). */
+  static constexpr size_t kOneWorldTreeInFlightPerWorld = 3;
 
   ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
   void clear() override;
@@ -77,26 +88,52 @@ private:
   };
 
   struct Cell;
-  struct Segment;
-  /** The heap's order: a segment of lower score first. */
-  struct LowerScore
-  {
-    bool operator()(const Segment* a, const Segment* b) const;
-  };
-  using Heap = ompl::BinaryHeap<Segment*, LowerScore>;
 
   /** OMPL's PDST motion: steps offset to offset + steps of a trajectory, whose states after the first and before the
    * last lie in one cell. */
   struct Segment
   {
+    static constexpr size_t kNotInHeap = ~size_t{0};
+
     Trajectory* trajectory{nullptr};
     unsigned int offset{0};
     unsigned int steps{0};
     double priority{0.0};
     Cell* cell{nullptr};
-    Heap::Element* heap_element{nullptr};
+    size_t heap_position{kNotInHeap};
 
     double score() const;
+  };
+
+  /** The segments by score, the lowest on top: a binary heap that moves its segments as OMPL's BinaryHeap does, so
+   * that segments of equal score come on top in the order of OMPL's PDST. */
+  class SegmentHeap
+  {
+  public:
+    void insert(Segment* segment);
+    /** After segment's score changed. */
+    void update(Segment* segment);
+    Segment* top() const { return segments_.front(); }
+    bool empty() const { return segments_.empty(); }
+    size_t size() const { return segments_.size(); }
+    void clear() { segments_.clear(); }
+    /** What the additions in flight do before the next selection: halve a segment's cell, the segment selected
+     * (its priority doubled; none: it is already). */
+    struct Halving
+    {
+      const Cell* cell;
+      const Segment* selected;
+    };
+    /** The segment of the lowest score once the halvings are made. */
+    const Segment* topOnce(const std::vector<Halving>& halvings) const;
+
+  private:
+    void up(size_t position);
+    void down(size_t position);
+    void place(size_t position, Segment* segment);
+
+    std::vector<Segment*> segments_;
+    mutable std::vector<std::pair<double, size_t>> open_;  ///< topOnceHalved's positions to look at, by score
   };
 
   /** A cell of the binary space partition of the projection; segments are kept in leaves. */
@@ -118,13 +155,33 @@ private:
     std::vector<Segment*> segments;
   };
 
-  /** One drawn expansion: from the state branch_step steps along from's trajectory, with control for steps. */
-  struct Expansion
+  /** Where an expansion starts: branch_step steps along from's trajectory. */
+  struct Branch
   {
-    Segment* selected{nullptr};
     const Trajectory* from{nullptr};
     unsigned int branch_step{0};
+
+    bool operator==(const Branch& other) const { return from == other.from && branch_step == other.branch_step; }
+  };
+
+  /** The planner's random numbers in one order, and how many it gave. */
+  struct RandomStream
+  {
+    ompl::RNG rng;
+    uint64_t count{0};
+  };
+
+  /** One drawn expansion: from the state branch_step steps along from's trajectory, with control for steps. */
+  struct Expansion : Branch
+  {
+    Segment* selected{nullptr};  ///< once selected (right after the addition before it, when that was in flight)
+    const Segment* predicted{nullptr};  ///< one world's tree: the segment the additions in flight leave on top
+    uint64_t count_after{0};            ///< one world's tree: random numbers drawn by the end of its draw
+    Branch redrawn;  ///< the branch of one world's tree where the prediction was not, propagated before the addition
+    bool propagate_again{false};
+    std::atomic<bool> cut_short{false};  ///< the propagation in flight is of a branch drawn again
     ompl::base::State* branch{nullptr};  ///< the state it starts from (drawn where controls depend on it)
+    bool goal_target{false};             ///< the target is the goal's
     ompl::base::State* target{nullptr};
     ompl::control::Control* control{nullptr};
     unsigned int steps{0};
@@ -137,9 +194,28 @@ private:
 
   using Progress = control_tree::Progress<const Trajectory>;
 
-  /** Draws e: the segment of the lowest score (its priority doubled), the state along it, the target, the control
-   * and duration, where they depend on the state reaching the state along it in world, the drawing thread's. */
+  /** Draws e: the segment of the lowest score (its priority doubled; with expansions in flight in one world's tree:
+   * the segment predicted on top once they are added), the state along it, the control and duration, where they
+   * depend on the state reaching the state along it in world, the drawing thread's. */
   void draw(Expansion& e, ompl::base::GoalSampleableRegion* goal, const ompl::control::SpaceInformation& world);
+  /** Selects the segment on top for e: its priority doubled. */
+  void select(Expansion& e);
+  /** The planner's random numbers of a draw from segment, from random: the state along it, and with the goal bias
+   * whether the target is the goal's (into goal_target). */
+  Branch drawAlong(const Segment& segment, ompl::base::GoalSampleableRegion* goal, bool& goal_target,
+                   RandomStream& random) const;
+  /** e's target, from the goal or uniform. */
+  void sampleTarget(Expansion& e, ompl::base::GoalSampleableRegion* goal);
+  /** One world's tree, once the expansions before e are added: selects the segment on top and draws from it with
+   * the random numbers in one world's order; where that gives another branch than e's draw, e is drawn again (its
+   * propagation cut short), and where the selection or the count of random numbers is not the draw's, the draws in
+   * flight after it are predicted again. Then the target. */
+  void selectInOrder(Expansion& e, ompl::base::GoalSampleableRegion* goal);
+  /** e to start from branch: where e was drawn from another, e is to be propagated again (its propagation in
+   * flight cut short). */
+  void redraw(Expansion& e, const Branch& branch);
+  /** Where e's branch was drawn again: puts it in place; true (e is propagated again). */
+  bool takeRedrawn(Expansion& e);
   /** Reaches e's branch state in world (where the draw did not) and propagates e's control while valid, keeping the
    * projection of each state. */
   void propagate(Expansion& e, const ompl::control::SpaceInformation& world) const;
@@ -149,8 +225,10 @@ private:
   /** Samples e's control from e.branch and its duration. */
   void sampleControl(Expansion& e);
   /** Adds e's motion if it lasted the shortest duration, then subdivides the selected segment's cell; true when the
-   * motion satisfies the goal (nothing is subdivided then). */
-  bool add(Expansion& e, ompl::base::Goal& goal, Progress& progress);
+   * motion satisfies the goal (nothing is subdivided then). Then selects for the expansion in flight after e. */
+  bool add(Expansion& e, ompl::base::Goal& goal, ompl::base::GoalSampleableRegion* goal_s, Progress& progress);
+  /** add()'s motion and subdivision. */
+  bool addMotion(Expansion& e, ompl::base::Goal& goal, Progress& progress);
   /** Puts segment into the leaves under cell, split where its states cross from one leaf into another. */
   void addSegment(Segment* segment, Cell* cell);
   void updateHeap(Segment* segment);
@@ -170,8 +248,13 @@ private:
   std::vector<std::unique_ptr<Trajectory>> trajectories_;
   std::vector<std::unique_ptr<Segment>> segments_;
   std::unique_ptr<Cell> partition_;
-  Heap heap_;
-  ompl::RNG rng_;
+  SegmentHeap heap_;
+  RandomStream random_;  ///< the draws' random numbers, in the order of the draws
+  /// the tree of one world with several: controls independent of the state, interchangeable worlds
+  bool one_world_tree_{false};
+  std::optional<RandomStream> in_order_;  ///< one world's tree: the random numbers in one world's order
+  std::deque<Expansion*> in_flight_;    ///< one world's tree: drawn and not added, in order
+  std::vector<SegmentHeap::Halving> halvings_;
   double goal_bias_{0.05};
   unsigned int iteration_{1};
   size_t kept_bytes_{0};

@@ -30,8 +30,8 @@ namespace ontological_planner::core
  * duration) can grow exactly the tree of its plain loop: its revise step, right before an addition, redraws the
  * part that depends on the tree (RRT: the nearest state) from the tree as the plain loop would have seen it, and
  * where that changed the expansion is propagated again. Since the tree then does not depend on what a draw saw,
- * the window gives way to eagerness: each propagated expansion is added as soon as those before it are, and a
- * draw waits for a free slot only.
+ * the window gives way to eagerness (unless the planner keeps it, Steps::revise_within_window): each propagated
+ * expansion is added as soon as those before it are, and a draw waits for a free slot only.
  */
 class ExpansionPipeline
 {
@@ -48,8 +48,16 @@ public:
     std::function<void(size_t slot, const ompl::control::SpaceInformation& world)> propagate;  ///< any thread
     std::function<bool(size_t slot)> add;  ///< adds a slot's expansion to the tree; true: the goal is reached
     /// optional, right before add: the planner redraws what the additions since the draw change of it; true: the
-    /// redrawn expansion is propagated again (by the adding thread, in its world) before it is added
+    /// redrawn expansion is propagated again (by the thread that revised it, in its world, while the other threads
+    /// draw and propagate within the window), then asked again (false once nothing changed) before it is added
     std::function<bool(size_t slot)> revise;
+    /// with revise: the draws keep to the window instead of being eager (a planner that predicts its draws from the
+    /// additions in flight, BatchPDST)
+    bool revise_within_window{false};
+    /// optional, with revise: asked of a propagated expansion after the next to add while a thread waits for that
+    /// one: true: the planner drew it again ahead of its turn (it is still revised at its turn); the waiting thread
+    /// propagates it again now
+    std::function<bool(size_t slot)> revise_ahead;
   };
 
   /** \throws std::invalid_argument without a world. */

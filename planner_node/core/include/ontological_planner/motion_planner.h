@@ -117,9 +117,10 @@ const std::vector<std::string>& plannerNames();
 /** \brief The values of PlannerParameters::parallel_mode. */
 const std::vector<std::string>& parallelModes();
 
-/** \brief Whether a request for the planner in that parallel_mode grows one tree whose expansions several worlds
- * propagate at once (BatchKPIECE1, BatchRRT, StateGuidedSST, BatchEST, BatchPDST), else it races instances. */
-bool growsOneTree(const std::string& planner, const std::string& parallel_mode);
+/** \brief Whether a request for the planner in that parallel_mode, with knowledge or not, grows one tree whose
+ * expansions several worlds propagate at once (BatchKPIECE1, BatchRRT, StateGuidedSST, BatchEST, BatchPDST), else it
+ * races instances. */
+bool growsOneTree(const std::string& planner, const std::string& parallel_mode, bool use_knowledge);
 
 /**
  * \brief Creates a planner by name with its parameters (goal_bias, then ompl_parameters through its ParamSet).

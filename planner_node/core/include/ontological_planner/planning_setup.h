@@ -32,11 +32,12 @@ struct PlannerParameters
   unsigned int threads{1};
   /// how more than one thread plans. "one_tree" (any planner): one tree whose expansions the threads propagate at
   /// once (BatchKPIECE1, BatchRRT, StateGuidedSST, BatchEST, BatchPDST over ExpansionPipeline): the same seed and
-  /// number of threads give the same tree; RRT and SST without knowledge grow the tree of one thread with any number.
+  /// number of threads give the same tree; RRT, SST and PDST without knowledge grow the tree of one thread with any
+  /// number.
   /// "race": the planner's instances with seeds seed, seed + 1, ... race; the first
   /// exact, re-simulated solution wins: the answer is the winner's (PlanResult::seed names it), which one wins
   /// depends on the scheduler, and a run of 1 thread with the winner's seed gives the same answer. "auto":
-  /// one_tree for KPIECE1, RRT, SST and EST, race for PDST (the faster for each on the benchmark,
+  /// one_tree but for PDST with knowledge, which races (the faster for each on the benchmark,
   /// doc/benchmark/RESULTS.md "Scale and speed")
   std::string parallel_mode{"auto"};
   /** OMPL parameters of the planner by name (its ParamSet, e.g. {"range", "0.5"}), set after the above. */
