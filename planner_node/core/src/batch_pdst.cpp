@@ -84,15 +84,18 @@ void BatchPDST::SegmentHeap::down(size_t position)
 const BatchPDST::Segment* BatchPDST::SegmentHeap::topOnce(const std::vector<Halving>& halvings) const
 {
   // best first down the heap: a halving only raises a score and a segment's score is at most its descendants', so
-  // the search ends at the first score no lower than the best found
-  const auto later = [](const std::pair<double, size_t>& a, const std::pair<double, size_t>& b) { return a > b; };
-  open_.assign(1, {segments_.front()->score(), 0});
+  // the search ends at the first score no lower than the best found. Of equal scores the heap brings up the
+  // shallower, of two children the right one (BinaryHeap's percolation): those are looked at first
+  const auto later = [](const Candidate& a, const Candidate& b) {
+    return a.score != b.score ? a.score > b.score : a.depth != b.depth ? a.depth > b.depth : a.position < b.position;
+  };
+  open_.assign(1, {segments_.front()->score(), 0, 0});
   const Segment* best = nullptr;
   double best_score = 0.0;
   while (!open_.empty())
   {
     std::pop_heap(open_.begin(), open_.end(), later);
-    const auto [score, position] = open_.back();
+    const auto [score, depth, position] = open_.back();
     open_.pop_back();
     if (best && score >= best_score)
       break;
@@ -113,7 +116,7 @@ const BatchPDST::Segment* BatchPDST::SegmentHeap::topOnce(const std::vector<Halv
     }
     for (size_t child = 2 * position + 1; child <= 2 * position + 2 && child < segments_.size(); ++child)
     {
-      open_.emplace_back(segments_[child]->score(), child);
+      open_.push_back({segments_[child]->score(), depth + 1, child});
       std::push_heap(open_.begin(), open_.end(), later);
     }
   }

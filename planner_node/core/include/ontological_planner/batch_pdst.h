@@ -133,7 +133,14 @@ private:
     void place(size_t position, Segment* segment);
 
     std::vector<Segment*> segments_;
-    mutable std::vector<std::pair<double, size_t>> open_;  ///< topOnceHalved's positions to look at, by score
+    /** A position topOnce looks at. */
+    struct Candidate
+    {
+      double score;
+      unsigned int depth;
+      size_t position;
+    };
+    mutable std::vector<Candidate> open_;  ///< topOnce's positions to look at, in the order the heap brings them up
   };
 
   /** A cell of the binary space partition of the projection; segments are kept in leaves. */
