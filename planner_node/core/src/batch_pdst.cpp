@@ -163,6 +163,7 @@ BatchPDST::BatchPDST(const ompl::control::SpaceInformationPtr& si,
   , interchangeable_worlds_(interchangeable_worlds)
   , state_free_controls_(state_free_controls)
   , one_world_tree_(propagators_.size() > 1 && interchangeable_worlds && state_free_controls)
+  , halves_at_draw_(propagators_.size() > 1 && !one_world_tree_)
 {
   specs_.approximateSolutions = true;
   declareParam<double>("goal_bias", this, &BatchPDST::setGoalBias, &BatchPDST::getGoalBias, "0.:.05:1.");
@@ -371,7 +372,7 @@ void BatchPDST::draw(Expansion& e, ompl::base::GoalSampleableRegion* goal,
   if (!state_free_controls_)
     stateAlong(*e.from, e.branch_step, e.branch, world);
   sampleControl(e);
-  if (propagators_.size() > 1 && !one_world_tree_)  // the draws that follow before this one is added see it halved
+  if (halves_at_draw_)  // the draws that follow before this one is added see the cell halved
     subdivide(e.selected->cell);
 }
 
@@ -525,7 +526,7 @@ bool BatchPDST::addMotion(Expansion& e, ompl::base::Goal& goal, Progress& progre
   double distance = 0.0;
   if (progress.record(added, goal.isSatisfied(added->end, &distance), distance))
     return true;
-  if (propagators_.size() == 1 || one_world_tree_)  // as OMPL's PDST: the selected segment's cell halved after the addition
+  if (!halves_at_draw_)  // as OMPL's PDST: the selected segment's cell halved after the addition
     subdivide(e.selected->cell);
   return false;
 }

@@ -60,8 +60,8 @@ public:
   /** \brief Bytes of the states along the motions a planner keeps, so that an expansion starting along a motion
    * copies its state instead of propagating to it; beyond it the motions keep their projections only. */
   static constexpr size_t kKeptStatesBudget = size_t{128} << 20;
-  /** Expansions in flight at most per world in one world's tree with several worlds (2 worlds without knowledge
-   * on weak_push, chain_3, scale_256, 2 seeds each: 1.50-1.77x one world's speed with 3, 1.40-1.67x with 1.5). */
+  /** Expansions in flight at most per world in one world's tree with several worlds (2 worlds without knowledge,
+   * weak_push, chain_3, scale_64, 2 seeds each: 2, 3 and 4 within 4 % of each other; 1 was about 10 % slower). */
   static constexpr size_t kOneWorldTreeInFlightPerWorld = 3;
 
   ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
@@ -259,7 +259,11 @@ private:
   RandomStream random_;  ///< the draws' random numbers, in the order of the draws
   /// the tree of one world with several: controls independent of the state, interchangeable worlds
   bool one_world_tree_{false};
-  std::optional<RandomStream> in_order_;  ///< one world's tree: the random numbers in one world's order
+  /// windowed tree of several worlds (knowledge): a draw halves the selected cell, not the addition
+  bool halves_at_draw_{false};
+  /// one world's tree: the random numbers in one world's order (a copy of random_ at each solve; optional, since
+  /// constructing an ompl::RNG takes a seed of OMPL's sequence, which would change one world's tree)
+  std::optional<RandomStream> in_order_;
   std::deque<Expansion*> in_flight_;    ///< one world's tree: drawn and not added, in order
   std::vector<SegmentHeap::Halving> halvings_;
   double goal_bias_{0.05};
