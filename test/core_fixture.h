@@ -113,9 +113,14 @@ inline void expectTwoThreadsAnswerTheSameTwice(const Scene& scene, const std::st
 }
 
 /** In each scene (scenes/NAME) and for seeds 1 to 3, the planner without knowledge plans with one thread, then with
- * two and three: each answers with its seed, one thread's tree and path. */
-inline void expectTheTreeOfOneThreadWithMore(const std::string& planner_name, const std::vector<std::string>& scenes)
+ * two and three: each answers with its seed, one thread's tree and path. With knowledge it plans with two threads,
+ * then three and four: the same tree and path (one thread's draws; a world that propagates for the planner's meets
+ * situations first in the states it propagates through, so one thread's kappa, clearing plans included, is met
+ * otherwise). */
+inline void expectTheTreeOfOneThreadWithMore(const std::string& planner_name, const std::vector<std::string>& scenes,
+                                             bool use_knowledge = false)
 {
+  const unsigned int fewest = use_knowledge ? 2 : 1;
   for (const auto& name : scenes)
   {
     const Scene scene = loadScene(kSource + "/scenes/" + name + "/scene.yaml");
@@ -124,12 +129,14 @@ inline void expectTheTreeOfOneThreadWithMore(const std::string& planner_name, co
     {
       PlanRequest request;
       request.planner = planner_name;
-      request.use_knowledge = false;
+      request.use_knowledge = use_knowledge;
       request.seed = seed;
+      request.parameters.threads = fewest;
       const auto one = planner.plan(request);
-      for (const unsigned int threads : {2u, 3u})
+      for (const unsigned int threads : {fewest + 1, fewest + 2})
       {
-        const std::string what = name + " seed " + std::to_string(seed) + ", " + std::to_string(threads) + " threads";
+        const std::string what = name + (use_knowledge ? " knowledge" : " baseline") + " seed " +
+                                 std::to_string(seed) + ", " + std::to_string(threads) + " threads";
         request.parameters.threads = threads;
         const auto more = planner.plan(request);
         EXPECT_EQ(more.seed, seed) << what;

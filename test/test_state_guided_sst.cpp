@@ -161,3 +161,10 @@ TEST(StateGuidedSST, WithoutKnowledgeAnyNumberOfThreadsGrowsTheTreeOfOne)
   ASSERT_TRUE(odeRandomPerThread());
   expectTheTreeOfOneThreadWithMore("SST", {"clutter_8", "chain_2", "weak_push"});
 }
+
+TEST(StateGuidedSST, WithKnowledgeAnyNumberOfThreadsGrowsTheTreeOfOne)
+{
+  // a revised expansion's goal sample and control are drawn again from its new state with the numbers drawn
+  ASSERT_TRUE(odeRandomPerThread());
+  expectTheTreeOfOneThreadWithMore("SST", {"chain_2", "chain_3", "clutter_8"}, true);
+}

@@ -3,6 +3,7 @@
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 
 #include <cmath>
+#include <optional>
 
 namespace ontological_planner::core
 {
@@ -29,19 +30,22 @@ void KnowledgeControlSampler::sample(ompl::control::Control* control) { sampleVe
 
 void KnowledgeControlSampler::sample(ompl::control::Control* control, const ompl::base::State* state)
 {
-  if (!(rng_.uniform01() < heading_bias_))
-  {
-    sampleVelocity(control);
-    return;
-  }
-  const auto heading = goal_.heading(state);
+  DrawnNumbers numbers;
+  sample(control, state, numbers);
+}
+
+void KnowledgeControlSampler::sample(ompl::control::Control* control, const ompl::base::State* state,
+                                     DrawnNumbers& numbers)
+{
+  const auto heading = numbers.uniform01(rng_) < heading_bias_ ? goal_.heading(state) : std::nullopt;
   if (!heading)
   {
-    sampleVelocity(control);
+    if (!numbers.replaying())  // a uniform velocity: the same from any state
+      sampleVelocity(control);
     return;
   }
-  const double turn = rng_.uniformReal(-heading_spread_, heading_spread_);
-  const double speed = max_speed_ * rng_.uniformReal(kMinSpeedFraction, 1.0);
+  const double turn = numbers.uniformReal(rng_, -heading_spread_, heading_spread_);
+  const double speed = max_speed_ * numbers.uniformReal(rng_, kMinSpeedFraction, 1.0);
   const double c = std::cos(turn), s = std::sin(turn);
   double* u = control->as<ompl::control::RealVectorControlSpace::ControlType>()->values;
   u[0] = speed * (c * (*heading)[0] - s * (*heading)[1]);

@@ -137,6 +137,13 @@ bool KnowledgeGoal::isSatisfied(const ompl::base::State* state, double* distance
 
 void KnowledgeGoal::sampleGoal(ompl::base::State* state) const
 {
+  DrawnNumbers numbers;
+  sampleGoal(state, numbers);
+}
+
+void KnowledgeGoal::sampleGoal(ompl::base::State* state, DrawnNumbers& numbers) const
+{
+  const auto uniform = [&](double lower, double upper) { return numbers.uniformReal(rng_, lower, upper); };
   std::optional<size_t> target;
   if (setup_.instantiator())
   {
@@ -154,14 +161,14 @@ void KnowledgeGoal::sampleGoal(ompl::base::State* state) const
     {
       const RegionModel& region = setup_.knowledge().grasp_regions[*carry->grasp_region];
       const PlanarBox box = toWorld(poses[region.body], region.local);
-      const auto [x, y] = pointOf(box, rng_.uniformReal(-box.hx, box.hx), rng_.uniformReal(-box.hy, box.hy));
+      const auto [x, y] = pointOf(box, uniform(-box.hx, box.hx), uniform(-box.hy, box.hy));
       v[robot_x_] = x;
       v[robot_x_ + 1] = y;
       return;
     }
     // robot and held body moved together until the body stands in the place region
-    const auto [x, y] = pointOf(carry->place, rng_.uniformReal(-carry->place.hx, carry->place.hx),
-                                rng_.uniformReal(-carry->place.hy, carry->place.hy));
+    const auto [x, y] = pointOf(carry->place, uniform(-carry->place.hx, carry->place.hx),
+                                uniform(-carry->place.hy, carry->place.hy));
     const auto body_x = static_cast<unsigned int>(setup_.physics().stateOffset(carry->body));
     const double dx = x - v[body_x], dy = y - v[body_x + 1];
     for (const unsigned int i : {robot_x_, body_x})
@@ -174,8 +181,8 @@ void KnowledgeGoal::sampleGoal(ompl::base::State* state) const
   const Scene& scene = setup_.scene();
   if (const auto& object = setup_.knowledge().goal_object)  // the goal's object in its target
   {
-    const double angle = rng_.uniformReal(0, 2 * M_PI);
-    const double radius = setup_.knowledge().task.goal_radius * std::sqrt(rng_.uniform01());
+    const double angle = uniform(0, 2 * M_PI);
+    const double radius = setup_.knowledge().task.goal_radius * std::sqrt(numbers.uniform01(rng_));
     const auto body_x = static_cast<unsigned int>(setup_.physics().stateOffset(*object));
     v[body_x] = scene.goal_x + radius * std::cos(angle);
     v[body_x + 1] = scene.goal_y + radius * std::sin(angle);
@@ -185,14 +192,14 @@ void KnowledgeGoal::sampleGoal(ompl::base::State* state) const
   {
     const RegionModel& region = setup_.knowledge().regions[*target];
     const PlanarBox box = toWorld(poses[region.body], region.local);
-    const double lx = rng_.uniformReal(-box.hx, box.hx), ly = rng_.uniformReal(-box.hy, box.hy);
+    const double lx = uniform(-box.hx, box.hx), ly = uniform(-box.hy, box.hy);
     const auto [x, y] = pointOf(box, lx, ly);
     v[robot_x_] = x;
     v[robot_x_ + 1] = y;
     return;
   }
-  const double angle = rng_.uniformReal(0, 2 * M_PI);
-  const double radius = setup_.knowledge().task.goal_radius * std::sqrt(rng_.uniform01());
+  const double angle = uniform(0, 2 * M_PI);
+  const double radius = setup_.knowledge().task.goal_radius * std::sqrt(numbers.uniform01(rng_));
   v[robot_x_] = scene.goal_x + radius * std::cos(angle);
   v[robot_x_ + 1] = scene.goal_y + radius * std::sin(angle);
 }

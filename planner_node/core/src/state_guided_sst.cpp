@@ -153,19 +153,48 @@ void StateGuidedSST::retire(Motion* motion)
 
 void StateGuidedSST::draw(Expansion& e, ompl::base::GoalSampleableRegion* goal)
 {
-  if (goal && rng_.uniform01() < goal_bias_ && goal->canSample())
+  e.goal_target = goal && rng_.uniform01() < goal_bias_ && goal->canSample();
+  e.target_numbers.record();
+  if (e.goal_target && redrawable_goal_)
+    redrawable_goal_->sampleGoal(e.target, e.target_numbers);
+  else if (e.goal_target)
     goal->sampleGoal(e.target);
   else
     sampler_->sampleUniform(e.target);
   e.from = selectNode(e.target);
+  e.from_distance = si_->distance(e.from->state, e.target);
+  e.outdated = false;
   ++e.from->children;
-  control_sampler_->sample(e.control, e.from->state);
+  e.control_numbers.record();
+  if (redrawable_controls_)
+    redrawable_controls_->sample(e.control, e.from->state, e.control_numbers);
+  else
+    control_sampler_->sample(e.control, e.from->state);
   e.steps = control_sampler_->sampleStepCount(siC_->getMinControlDuration(), siC_->getMaxControlDuration());
 }
 
-bool StateGuidedSST::reviseSelection(Expansion& e)
+void StateGuidedSST::outdate(const Motion* added, const std::deque<Expansion*>& in_flight) const
 {
+  // selectNode: the cheapest active state within selection_radius, else the nearest active one; a state added
+  // farther than both from an expansion's target cannot be selected for it
+  for (Expansion* e : in_flight)
+  {
+    const double distance = si_->distance(added->state, e->target);
+    if (distance <= selection_radius_ || distance <= e->from_distance)
+      e->outdated = true;
+  }
+}
+
+bool StateGuidedSST::redraw(Expansion& e, ompl::base::State* scratch)
+{
+  const bool moved =  // the target
+      e.goal_target && redrawable_goal_ && redrawable_goal_->sampleGoalAgain(e.target, e.target_numbers, scratch, *si_);
+  // states that turn inactive or leave the tree were not selected, unless e's own turned inactive
+  if (!moved && !e.outdated && !e.from->inactive)
+    return false;
+  e.outdated = false;
   Motion* selected = selectNode(e.target);
+  e.from_distance = si_->distance(selected->state, e.target);
   if (selected == e.from)
     return false;
   Motion* drawn = e.from;
@@ -174,6 +203,11 @@ bool StateGuidedSST::reviseSelection(Expansion& e)
   --drawn->children;
   if (drawn->inactive)
     retire(drawn);
+  if (redrawable_controls_)
+  {
+    e.control_numbers.replay();
+    redrawable_controls_->sample(e.control, e.from->state, e.control_numbers);
+  }
   return true;
 }
 
@@ -183,7 +217,8 @@ double StateGuidedSST::goalDistance(const ompl::base::Goal& goal, const ompl::ba
   return state_free_controls_ || !region ? 0.0 : region->distanceGoal(state);
 }
 
-bool StateGuidedSST::add(Expansion& e, ompl::base::Goal& goal, Progress& progress)
+bool StateGuidedSST::add(Expansion& e, ompl::base::Goal& goal, Progress& progress,
+                         const std::deque<Expansion*>& in_flight)
 {
   Motion* from = e.from;
   const auto dropped = [&] {
@@ -208,6 +243,7 @@ bool StateGuidedSST::add(Expansion& e, ompl::base::Goal& goal, Progress& progres
   motion->parent = from;  // the expansion's count among from's children is the motion's
   motion->cost = cost;
   nn_->add(motion);
+  outdate(motion, in_flight);
   represent(witness, motion);
   double distance = 0.0;
   const auto si = std::static_pointer_cast<ompl::control::SpaceInformation>(si_);
@@ -252,6 +288,8 @@ ompl::base::PlannerStatus StateGuidedSST::solve(const ompl::base::PlannerTermina
     sampler_ = si_->allocStateSampler();
   if (!control_sampler_)
     control_sampler_ = siC_->allocControlSampler();
+  redrawable_controls_ = dynamic_cast<RedrawableControlSampler*>(control_sampler_.get());
+  redrawable_goal_ = dynamic_cast<const RedrawableGoalSampler*>(goal);
 
   const ExpansionPipeline pipeline(propagators_, interchangeable_worlds_);
   std::vector<Expansion> slots(pipeline.slots());
@@ -261,14 +299,20 @@ ompl::base::PlannerStatus StateGuidedSST::solve(const ompl::base::PlannerTermina
     e.end = si_->allocState();
     e.target = si_->allocState();
   }
+  ompl::base::State* scratch = si_->allocState();
   Progress progress;
   progress.solution_cost = objective_->infiniteCost();
   size_t judged = 0;
+  const bool revising =
+      pipeline.worlds() > 1 && interchangeable_worlds_ && (state_free_controls_ || redrawable_controls_);
+  std::deque<Expansion*> in_flight;  // drawn, not added yet (in order), when revising
   ExpansionPipeline::Steps steps;
   steps.window = [&] { return pipeline.window(nn_->size()); };
   steps.draw = [&](size_t i, const ompl::control::SpaceInformation&) {
     draw(slots[i], goal_s);
     slots[i].drawn_after = judged;
+    if (revising)
+      in_flight.push_back(&slots[i]);
   };
   steps.propagate = [&](size_t i, const ompl::control::SpaceInformation& world) {
     Expansion& e = slots[i];
@@ -276,10 +320,12 @@ ompl::base::PlannerStatus StateGuidedSST::solve(const ompl::base::PlannerTermina
   };
   steps.add = [&](size_t i) {
     ++judged;
-    return add(slots[i], *goal, progress);
+    if (revising)
+      in_flight.pop_front();  // slots[i]: added in the order drawn
+    return add(slots[i], *goal, progress, in_flight);
   };
-  if (state_free_controls_ && pipeline.worlds() > 1)
-    steps.revise = [&](size_t i) { return slots[i].drawn_after < judged && reviseSelection(slots[i]); };
+  if (revising)
+    steps.revise = [&](size_t i) { return slots[i].drawn_after < judged && redraw(slots[i], scratch); };
   const size_t revised = pipeline.run(steps, ptc);
   for (auto& e : slots)
   {
@@ -287,6 +333,7 @@ ompl::base::PlannerStatus StateGuidedSST::solve(const ompl::base::PlannerTermina
     si_->freeState(e.end);
     si_->freeState(e.target);
   }
+  si_->freeState(scratch);
   OMPL_INFORM("%s: Created %u states (%zu expansions propagated again from another state)", getName().c_str(),
               nn_->size(), revised);
 

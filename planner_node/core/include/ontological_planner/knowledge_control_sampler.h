@@ -1,6 +1,7 @@
 #ifndef ONTOLOGICAL_PLANNER_KNOWLEDGE_CONTROL_SAMPLER_H
 #define ONTOLOGICAL_PLANNER_KNOWLEDGE_CONTROL_SAMPLER_H
 
+#include "ontological_planner/drawn_numbers.h"
 #include "ontological_planner/knowledge_goal.h"
 
 #include <ompl/control/ControlSampler.h>
@@ -19,8 +20,11 @@ namespace ontological_planner::core
  * With a gripper, a guided control carries KnowledgeGoal::gripperCommand (grasp in the grasp region, release
  * in the place region); every other control keeps the gripper as it is: with knowledge no grasp or release is
  * sampled where no carry applies.
+ *
+ * A draw from a state can be made again from another with the same numbers (RedrawableControlSampler): a guided
+ * control keeps its turn and speed along the other state's heading; a uniform one stays as it is.
  */
-class KnowledgeControlSampler : public ompl::control::ControlSampler
+class KnowledgeControlSampler : public ompl::control::ControlSampler, public RedrawableControlSampler
 {
 public:
   KnowledgeControlSampler(const ompl::control::ControlSpace* space, const KnowledgeGoal& goal, double max_speed,
@@ -28,6 +32,7 @@ public:
 
   void sample(ompl::control::Control* control) override;
   void sample(ompl::control::Control* control, const ompl::base::State* state) override;
+  void sample(ompl::control::Control* control, const ompl::base::State* state, DrawnNumbers& numbers) override;
   void sampleNext(ompl::control::Control* control, const ompl::control::Control* previous) override;
   void sampleNext(ompl::control::Control* control, const ompl::control::Control* previous,
                   const ompl::base::State* state) override;

@@ -2,6 +2,7 @@
 #define ONTOLOGICAL_PLANNER_KNOWLEDGE_GOAL_H
 
 #include "ontological_planner/carry_guidance.h"
+#include "ontological_planner/drawn_numbers.h"
 #include "ontological_planner/plan_progress.h"
 #include "ontological_planner/planning_setup.h"
 #include "ontological_planner/push_guidance.h"
@@ -29,8 +30,11 @@ namespace ontological_planner::core
  *
  * Without knowledge (the baseline): distance of the robot (or the goal's object) to the goal and samples in
  * the goal circle with the bodies at their initial poses. Not thread-safe: one per planner, as OMPL uses it.
+ *
+ * A goal sample takes two numbers whatever the state, and can be drawn again with them from the best state as it
+ * stands (RedrawableGoalSampler).
  */
-class KnowledgeGoal : public ompl::base::GoalSampleableRegion
+class KnowledgeGoal : public ompl::base::GoalSampleableRegion, public RedrawableGoalSampler
 {
 public:
   /** progress, when given, learns of every state tested and of each better one (with its manipulation step). */
@@ -46,6 +50,7 @@ public:
   bool isSatisfied(const ompl::base::State* state) const override { return isSatisfied(state, nullptr); }
   double distanceGoal(const ompl::base::State* state) const override;
   void sampleGoal(ompl::base::State* state) const override;
+  void sampleGoal(ompl::base::State* state, DrawnNumbers& numbers) const override;
   unsigned int maxSampleCount() const override { return std::numeric_limits<unsigned int>::max(); }
 
   /** \brief The push region in this state (PushGuidance::choosePush); none in the baseline. */

@@ -1,6 +1,8 @@
 #ifndef ONTOLOGICAL_PLANNER_STATE_GUIDED_SST_H
 #define ONTOLOGICAL_PLANNER_STATE_GUIDED_SST_H
 
+#include "ontological_planner/drawn_numbers.h"
+
 #include <ompl/base/OptimizationObjective.h>
 #include <ompl/base/Planner.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
@@ -10,6 +12,7 @@
 
 #include <ompl/control/PathControl.h>
 
+#include <deque>
 #include <limits>
 #include <memory>
 #include <vector>
@@ -34,10 +37,13 @@ namespace ontological_planner::core
  * next expansion (target, selection, control, duration), propagates it in its world while the others draw and
  * add, and the motions are judged against the witnesses and join the tree in the order drawn (ExpansionPipeline:
  * the same seed and number of propagators give the same tree). A state an expansion in flight starts from
- * counts as one of its children until the expansion is added, so it is not removed meanwhile. Where the controls
- * do not depend on the state (no knowledge) it grows the very tree of one thread: right before an expansion is
- * judged its state is selected again if motions joined the tree since its draw, and where that gives another state
- * the expansion is propagated again from it (its target, control and duration stay those drawn).
+ * counts as one of its children until the expansion is added, so it is not removed meanwhile. Over interchangeable
+ * worlds it grows the very tree of one thread where its draws can be made again from another state with the same
+ * numbers: controls that do not depend on the state (no knowledge), or a RedrawableControlSampler's (knowledge's).
+ * Right before an expansion is judged, if motions joined the tree since its draw, its target is sampled again from
+ * the same numbers where it was a RedrawableGoalSampler's goal sample (knowledge's: from the best state so far),
+ * its state is selected again, and where that gives another state the expansion is propagated again from it, with
+ * the control its numbers give from that state (its duration stays the one drawn).
  */
 class StateGuidedSST : public ompl::base::Planner
 {
@@ -86,9 +92,14 @@ private:
   struct Expansion
   {
     ompl::base::State* target{nullptr};
-    size_t drawn_after{0};  ///< how many expansions had been judged when it was drawn
+    bool goal_target{false};      ///< target is a goal sample
+    DrawnNumbers target_numbers;  ///< a redrawable goal sample's
+    size_t drawn_after{0};        ///< how many expansions had been judged when it was drawn
     Motion* from{nullptr};
+    double from_distance{0.0};  ///< from's distance to target
+    bool outdated{false};       ///< a motion added since the draw might be selected from target instead of from
     ompl::control::Control* control{nullptr};
+    DrawnNumbers control_numbers;  ///< a redrawable control's
     unsigned int steps{0};
     ompl::base::State* end{nullptr};
     unsigned int valid_steps{0};  ///< steps propagated before the first invalid state
@@ -105,11 +116,15 @@ private:
 
   /** Draws e from the tree as it stands; e.from counts it as a child until add(). */
   void draw(Expansion& e, ompl::base::GoalSampleableRegion* goal);
-  /** Selects e's state again from the tree as it stands; true when that gives another one (e's child count moves
-   * to it, and the state drawn is removed if it has turned an inactive leaf). */
-  bool reviseSelection(Expansion& e);
-  /** Judges e's motion against the witnesses and adds it; true when the search is over (the cost satisfied). */
-  bool add(Expansion& e, ompl::base::Goal& goal, Progress& progress);
+  /** Draws e again from the tree as it stands: its target where redrawable, its state where the target moved, e is
+   * outdated or its state turned inactive, then its control where redrawable; true when that gives another state
+   * (e's child count moves to it, and the state drawn is removed if it has turned an inactive leaf). */
+  bool redraw(Expansion& e, ompl::base::State* scratch);
+  /** Marks the expansions in flight whose selection the motion just added might change (outdated). */
+  void outdate(const Motion* added, const std::deque<Expansion*>& in_flight) const;
+  /** Judges e's motion against the witnesses and adds it (outdating those in flight it concerns); true when the
+   * search is over (the cost satisfied). */
+  bool add(Expansion& e, ompl::base::Goal& goal, Progress& progress, const std::deque<Expansion*>& in_flight);
   Motion* selectNode(const ompl::base::State* target) const;
   /** With knowledge the goal region's distance of state (the guidance's, which follows the clearing plan); 0 without. */
   double goalDistance(const ompl::base::Goal& goal, const ompl::base::State* state) const;
@@ -127,6 +142,8 @@ private:
   bool state_free_controls_;
   ompl::base::StateSamplerPtr sampler_;
   ompl::control::ControlSamplerPtr control_sampler_;
+  RedrawableControlSampler* redrawable_controls_{nullptr};     ///< control_sampler_'s draws made again, if it can
+  const RedrawableGoalSampler* redrawable_goal_{nullptr};      ///< the goal's samples drawn again, if it can
   std::shared_ptr<ompl::NearestNeighbors<Motion*>> nn_;         ///< the active and inactive tree states
   std::shared_ptr<ompl::NearestNeighbors<Witness*>> witnesses_;
   ompl::base::OptimizationObjectivePtr objective_;

@@ -1,0 +1,98 @@
+#ifndef ONTOLOGICAL_PLANNER_DRAWN_NUMBERS_H
+#define ONTOLOGICAL_PLANNER_DRAWN_NUMBERS_H
+
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/State.h>
+#include <ompl/control/Control.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <stdexcept>
+#include <vector>
+
+namespace ontological_planner::core
+{
+/**
+ * \brief The uniform numbers one draw took, in order, so that the same draw can be made again from another state
+ * without taking new ones (a one-tree planner's revise step, ExpansionPipeline): the draws after it then take the
+ * numbers they would have taken had it been made from that state in the first place.
+ *
+ * Recording (after record()), each number is drawn from the generator given and noted; replaying (after replay()),
+ * the noted numbers are given again in their order and the generator is not touched.
+ */
+class DrawnNumbers
+{
+public:
+  /** \brief Forgets the numbers noted: the next draw is a new one. */
+  void record()
+  {
+    numbers_.clear();
+    next_ = 0;
+    replaying_ = false;
+  }
+  /** \brief Gives the noted numbers again, from the first. */
+  void replay()
+  {
+    next_ = 0;
+    replaying_ = true;
+  }
+  bool replaying() const { return replaying_; }
+
+  /** \brief A number in [lower, upper) as ompl::RNG::uniformReal makes it (the same arithmetic: the same bits).
+   * \throws std::logic_error when a draw made again asks for more numbers than it drew. */
+  double uniformReal(ompl::RNG& rng, double lower, double upper) { return (upper - lower) * next(rng) + lower; }
+  double uniform01(ompl::RNG& rng) { return next(rng); }
+
+private:
+  double next(ompl::RNG& rng)
+  {
+    if (!replaying_)
+    {
+      numbers_.push_back(rng.uniform01());
+      return numbers_.back();
+    }
+    if (next_ >= numbers_.size())
+      throw std::logic_error("DrawnNumbers: a draw made again asks for more numbers than it drew");
+    return numbers_[next_++];
+  }
+
+  std::vector<double> numbers_;
+  size_t next_{0};
+  bool replaying_{false};
+};
+
+/** \brief A control sampler whose draw from a state can be made again from another with the same numbers. */
+class RedrawableControlSampler
+{
+public:
+  virtual ~RedrawableControlSampler() = default;
+  /** \brief Recording: draws a control from state as ControlSampler::sample(control, state) does, noting its numbers;
+   * replaying: the control those numbers give from state (a control they gave whatever the state is kept). */
+  virtual void sample(ompl::control::Control* control, const ompl::base::State* state, DrawnNumbers& numbers) = 0;
+};
+
+/** \brief A goal whose samples depend on what the planner's tree holds, and can be drawn again with the same numbers
+ * once it holds more (KnowledgeGoal: from the best state so far). */
+class RedrawableGoalSampler
+{
+public:
+  virtual ~RedrawableGoalSampler() = default;
+  /** \brief Recording: a goal sample, its numbers noted; replaying: the sample they give from the tree as it stands. */
+  virtual void sampleGoal(ompl::base::State* state, DrawnNumbers& numbers) const = 0;
+
+  /** \brief Samples target again with the numbers noted when it was drawn, in scratch first (a state of si); true
+   * when that moved it. */
+  bool sampleGoalAgain(ompl::base::State* target, DrawnNumbers& numbers, ompl::base::State* scratch,
+                       const ompl::base::SpaceInformation& si) const
+  {
+    numbers.replay();
+    sampleGoal(scratch, numbers);
+    if (si.equalStates(scratch, target))
+      return false;
+    si.copyState(target, scratch);
+    return true;
+  }
+};
+
+}  // namespace ontological_planner::core
+
+#endif
