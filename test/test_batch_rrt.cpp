@@ -130,13 +130,6 @@ TEST(BatchRRT, WithoutKnowledgeAnyNumberOfThreadsGrowsTheTreeOfOne)
   expectTheTreeOfOneThreadWithMore("RRT", {"clutter_8", "chain_2", "scale_16"});
 }
 
-TEST(BatchRRT, WithKnowledgeAnyNumberOfThreadsGrowsTheTreeOfOne)
-{
-  // a revised expansion's goal sample and control are drawn again from its new state with the numbers drawn
-  ASSERT_TRUE(odeRandomPerThread());
-  expectTheTreeOfOneThreadWithMore("RRT", {"chain_2", "chain_3", "clutter_8"}, true);
-}
-
 TEST(BatchRRT, MoreThreadsThanCoresStillPlanTheSameTree)
 {
   ASSERT_TRUE(odeRandomPerThread());

@@ -64,33 +64,21 @@ void BatchRRT::freeMemory()
 
 void BatchRRT::draw(Expansion& e, ompl::base::GoalSampleableRegion* goal)
 {
-  e.goal_target = goal && rng_.uniform01() < goal_bias_ && goal->canSample();
-  e.target_numbers.record();
-  if (e.goal_target && redrawable_goal_)
-    redrawable_goal_->sampleGoal(e.target, e.target_numbers);
-  else if (e.goal_target)
+  if (goal && rng_.uniform01() < goal_bias_ && goal->canSample())
     goal->sampleGoal(e.target);
   else
     sampler_->sampleUniform(e.target);
   Motion probe;
   probe.state = e.target;
   e.nearest = nn_->nearest(&probe);
-  e.control_numbers.record();
-  if (redrawable_controls_)
-    redrawable_controls_->sample(e.control, e.nearest->state, e.control_numbers);
-  else
-    control_sampler_->sampleNext(e.control, e.nearest->control, e.nearest->state);
+  control_sampler_->sampleNext(e.control, e.nearest->control, e.nearest->state);
   e.steps = control_sampler_->sampleStepCount(siC_->getMinControlDuration(), siC_->getMaxControlDuration());
 }
 
-bool BatchRRT::redraw(Expansion& e, const std::vector<Motion*>& added, ompl::base::State* scratch)
+bool BatchRRT::reviseNearest(Expansion& e, const std::vector<Motion*>& added)
 {
-  if (e.drawn_after == added.size())
-    return false;
-  const bool moved =  // the target
-      e.goal_target && redrawable_goal_ && redrawable_goal_->sampleGoalAgain(e.target, e.target_numbers, scratch, *si_);
   const double distance = si_->distance(e.nearest->state, e.target);
-  bool as_near = moved;
+  bool as_near = false;
   for (size_t m = e.drawn_after; m < added.size() && !as_near; ++m)
     as_near = si_->distance(added[m]->state, e.target) <= distance;
   if (!as_near)
@@ -101,11 +89,6 @@ bool BatchRRT::redraw(Expansion& e, const std::vector<Motion*>& added, ompl::bas
   if (nearest == e.nearest)
     return false;
   e.nearest = nearest;
-  if (redrawable_controls_)
-  {
-    e.control_numbers.replay();
-    redrawable_controls_->sample(e.control, e.nearest->state, e.control_numbers);
-  }
   for (auto* state : e.states)
     si_->freeState(state);
   e.states.clear();
@@ -177,8 +160,6 @@ ompl::base::PlannerStatus BatchRRT::solve(const ompl::base::PlannerTerminationCo
     sampler_ = si_->allocStateSampler();
   if (!control_sampler_)
     control_sampler_ = siC_->allocControlSampler();
-  redrawable_controls_ = dynamic_cast<RedrawableControlSampler*>(control_sampler_.get());
-  redrawable_goal_ = dynamic_cast<const RedrawableGoalSampler*>(goal);
 
   const ExpansionPipeline pipeline(propagators_, interchangeable_worlds_);
   std::vector<Expansion> slots(pipeline.slots());
@@ -187,7 +168,6 @@ ompl::base::PlannerStatus BatchRRT::solve(const ompl::base::PlannerTerminationCo
     e.control = siC_->allocControl();
     e.target = si_->allocState();
   }
-  ompl::base::State* scratch = si_->allocState();
   control_tree::Progress<Motion> progress;
   std::vector<Motion*> added;  // the motions the expansions added, in order
   ExpansionPipeline::Steps steps;
@@ -198,8 +178,8 @@ ompl::base::PlannerStatus BatchRRT::solve(const ompl::base::PlannerTerminationCo
   };
   steps.propagate = [&](size_t i, const ompl::control::SpaceInformation& world) { propagate(slots[i], world); };
   steps.add = [&](size_t i) { return add(slots[i], *goal, progress, added); };
-  if (pipeline.worlds() > 1 && interchangeable_worlds_ && (state_free_controls_ || redrawable_controls_))
-    steps.revise = [&](size_t i) { return redraw(slots[i], added, scratch); };
+  if (state_free_controls_ && pipeline.worlds() > 1)
+    steps.revise = [&](size_t i) { return reviseNearest(slots[i], added); };
   const size_t revised = pipeline.run(steps, ptc);
   for (auto& e : slots)  // expansions after the solution
   {
@@ -212,7 +192,6 @@ ompl::base::PlannerStatus BatchRRT::solve(const ompl::base::PlannerTerminationCo
     siC_->freeControl(e.control);
     si_->freeState(e.target);
   }
-  si_->freeState(scratch);
 
   const bool approximate = progress.solution == nullptr;
   Motion* end = progress.end();

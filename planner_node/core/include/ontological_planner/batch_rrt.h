@@ -2,7 +2,6 @@
 #define ONTOLOGICAL_PLANNER_BATCH_RRT_H
 
 #include "ontological_planner/control_tree.h"
-#include "ontological_planner/drawn_numbers.h"
 
 #include <ompl/base/Planner.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
@@ -24,22 +23,18 @@ namespace ontological_planner::core
  * own while the others draw and add theirs; the valid ones join the tree in the order drawn, the run stopping at
  * the first that reaches the goal. A draw follows the addition of the expansion a window before it (the
  * pipeline's), so neither the draws nor what a propagation gives depend on the threads' timing: the same seed and
- * number of propagators give the same tree. Over interchangeable worlds it grows the very tree of one thread where
- * its draws can be made again from another state with the same numbers: controls that do not depend on the state
- * they start from (no knowledge), or a RedrawableControlSampler's (knowledge's). Right before an expansion is
- * added its target is sampled again from the same numbers if it was a RedrawableGoalSampler's goal sample
- * (knowledge's: from the best state so far) and motions joined the tree since, its nearest state is looked up
- * again if its target moved or a state added since its draw is as near to it, and where that gives another state
- * the expansion is propagated again from it, with the control its numbers give from that state (its duration
- * stays the one drawn).
+ * number of propagators give the same tree. Where the controls it samples do not depend on the state they start
+ * from (no knowledge), it grows the very tree of one thread: right before an expansion is added its nearest state
+ * is looked up again if a state added since its draw is as near to its target, and where that gives another
+ * state the expansion is propagated again from it (its target, control and duration stay those drawn).
  */
 class BatchRRT : public ompl::base::Planner
 {
 public:
   /** \brief propagators: the SpaceInformation of each thread's world (none: si's own world, one thread);
    * interchangeable worlds: a propagation gives the same in any of them (ExpansionPipeline); state_free_controls:
-   * si's control sampler ignores the state it samples from, so the tree of one thread can be grown (over
-   * interchangeable worlds; as with a RedrawableControlSampler). \throws std::invalid_argument for a propagator over another state space. */
+   * si's control sampler ignores the state it samples from, so the tree of one thread can be grown (needs
+   * interchangeable worlds). \throws std::invalid_argument for a propagator over another state space. */
   BatchRRT(const ompl::control::SpaceInformationPtr& si, std::vector<ompl::control::SpaceInformationPtr> propagators,
            bool interchangeable_worlds, bool state_free_controls = false);
   ~BatchRRT() override;
@@ -68,12 +63,9 @@ private:
   struct Expansion
   {
     ompl::base::State* target{nullptr};
-    bool goal_target{false};      ///< target is a goal sample
-    DrawnNumbers target_numbers;  ///< a redrawable goal sample's
-    size_t drawn_after{0};        ///< how many motions the expansions before had added to the tree when it was drawn
+    size_t drawn_after{0};  ///< how many motions the expansions before had added to the tree when it was drawn
     Motion* nearest{nullptr};
     ompl::control::Control* control{nullptr};
-    DrawnNumbers control_numbers;  ///< a redrawable control's
     unsigned int steps{0};
     std::vector<ompl::base::State*> states;  ///< the propagated states (the last one only, unless intermediate)
     unsigned int valid_steps{0};             ///< steps propagated before the first invalid state
@@ -81,11 +73,9 @@ private:
 
   /** Draws expansion e from the tree as it stands. */
   void draw(Expansion& e, ompl::base::GoalSampleableRegion* goal);
-  /** Draws e again from the tree as it stands where motions were added since its draw (added: in order): its target
-   * where redrawable, its nearest state where the target moved or one added is as near to it, then its control
-   * where redrawable; true when that gives another nearest state (e's propagation is dropped). scratch: a state
-   * to sample in. */
-  bool redraw(Expansion& e, const std::vector<Motion*>& added, ompl::base::State* scratch);
+  /** Looks e's nearest state up again where a motion added since its draw (added: in order) is as near to its
+   * target; true when that gives another one (e's propagation is dropped). */
+  bool reviseNearest(Expansion& e, const std::vector<Motion*>& added);
   /** Propagates e in the world of propagator (any thread). */
   void propagate(Expansion& e, const ompl::control::SpaceInformation& propagator) const;
   /** Adds e's valid states to the tree (and to added); the goal distance of the last; true when it satisfies the goal. */
@@ -97,8 +87,6 @@ private:
   std::vector<ompl::control::SpaceInformationPtr> propagators_;
   ompl::base::StateSamplerPtr sampler_;
   ompl::control::ControlSamplerPtr control_sampler_;  ///< as OMPL's SimpleDirectedControlSampler uses it (one sample)
-  RedrawableControlSampler* redrawable_controls_{nullptr};  ///< control_sampler_'s draws made again, if it can
-  const RedrawableGoalSampler* redrawable_goal_{nullptr};   ///< the goal's samples drawn again, if it can
   std::shared_ptr<ompl::NearestNeighbors<Motion*>> nn_;
   ompl::RNG rng_;
   double goal_bias_{0.05};

@@ -127,8 +127,8 @@ bool growsOneTree(const std::string& planner, const std::string& parallel_mode, 
  * KPIECE1 is BatchKPIECE1, RRT BatchRRT and SST StateGuidedSST, propagating in each of propagators at once (none:
  * in si's world alone), whose worlds are interchangeable when a propagation gives the same in each;
  * state_free_controls: si's controls are sampled whatever the state (no knowledge), so RRT, SST and PDST grow the
- * tree of one thread with any number (RRT and SST with knowledge too: its controls and goal samples are drawn again
- * from another state with the same numbers).
+ * tree of one thread with any number (SST with knowledge too: its controls and goal samples are drawn again from
+ * another state with the same numbers).
  * \throws std::invalid_argument for an unknown planner, an unknown OMPL parameter or a value it refuses.
  */
 ompl::base::PlannerPtr createPlanner(const std::string& name, const ompl::control::SpaceInformationPtr& si,
