@@ -12,7 +12,8 @@
 #                      tree. More: as parallel_mode says
 #   parallel_mode      how more threads plan: one_tree (any planner): one tree whose expansions the threads
 #                      propagate at once, same seed and threads, same tree (RRT, SST and PDST without
-#                      knowledge: the tree of one thread, whatever the threads); race: instances with seeds seed,
+#                      knowledge: the tree of one thread, whatever the threads; SST with knowledge: the same
+#                      tree for any number above one); race: instances with seeds seed,
 #                      seed + 1, ... race, the first exact, re-simulated solution wins and the response names its
 #                      seed (threads=1 with that seed gives the same answer again); auto (the default): one_tree
 #                      but for PDST with knowledge, which races (the faster for each on the benchmark)
