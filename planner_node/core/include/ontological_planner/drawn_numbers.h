@@ -16,26 +16,27 @@ namespace ontological_planner::core
  * without taking new ones (a one-tree planner's revise step, ExpansionPipeline): the draws after it then take the
  * numbers they would have taken had it been made from that state in the first place.
  *
- * Recording (after record()), each number is drawn from the generator given and noted; replaying (after replay()),
- * the noted numbers are given again in their order and the generator is not touched.
+ * As constructed, each number is drawn from the generator given and not noted (a draw nobody makes again);
+ * recording (after record()), each number drawn is noted; replaying (after replay()), the noted numbers are given
+ * again in their order and the generator is not touched.
  */
 class DrawnNumbers
 {
 public:
-  /** \brief Forgets the numbers noted: the next draw is a new one. */
+  /** \brief Forgets the numbers noted and notes those of the next draw. */
   void record()
   {
     numbers_.clear();
     next_ = 0;
-    replaying_ = false;
+    mode_ = Mode::Record;
   }
   /** \brief Gives the noted numbers again, from the first. */
   void replay()
   {
     next_ = 0;
-    replaying_ = true;
+    mode_ = Mode::Replay;
   }
-  bool replaying() const { return replaying_; }
+  bool replaying() const { return mode_ == Mode::Replay; }
 
   /** \brief A number in [lower, upper) as ompl::RNG::uniformReal makes it (the same arithmetic: the same bits).
    * \throws std::logic_error when a draw made again asks for more numbers than it drew. */
@@ -43,9 +44,18 @@ public:
   double uniform01(ompl::RNG& rng) { return next(rng); }
 
 private:
+  enum class Mode
+  {
+    Draw,
+    Record,
+    Replay
+  };
+
   double next(ompl::RNG& rng)
   {
-    if (!replaying_)
+    if (mode_ == Mode::Draw)
+      return rng.uniform01();
+    if (mode_ == Mode::Record)
     {
       numbers_.push_back(rng.uniform01());
       return numbers_.back();
@@ -57,7 +67,7 @@ private:
 
   std::vector<double> numbers_;
   size_t next_{0};
-  bool replaying_{false};
+  Mode mode_{Mode::Draw};
 };
 
 /** \brief A control sampler whose draw from a state can be made again from another with the same numbers. */
