@@ -120,6 +120,10 @@ add_executable(propagation_benchmark test/benchmark/propagation_benchmark.cpp)
 target_include_directories(propagation_benchmark PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(propagation_benchmark op_core op_reasoning ${catkin_LIBRARIES})
 
+add_executable(task_reasoning_benchmark test/benchmark/task_reasoning_benchmark.cpp)
+target_include_directories(task_reasoning_benchmark PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(task_reasoning_benchmark op_reasoning op_scene ${catkin_LIBRARIES})
+
 add_executable(plan_once test/benchmark/plan_once.cpp)
 target_include_directories(plan_once PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(plan_once op_core op_reasoning ${catkin_LIBRARIES})

@@ -69,12 +69,15 @@ projection(box(Cx, Cy, Yaw, Hx, Hy), Ux, Uy, Min, Max) :-
 %   intersect.
 
 box_circle_overlap(box(Bx, By, Yaw, Hx, Hy), Cx, Cy, Radius) :-
-    (Bx-Cx)**2 + (By-Cy)**2 < (sqrt(Hx**2 + Hy**2) + Radius)**2,
+    Dx is Bx - Cx, Dy is By - Cy,
+    Reach is sqrt(Hx*Hx + Hy*Hy) + Radius,
+    Dx*Dx + Dy*Dy < Reach*Reach,
     local_point(Bx, By, Yaw, Cx, Cy, Lx, Ly),
-    Qx is max(-Hx, min(Hx, Lx)),
-    Qy is max(-Hy, min(Hy, Ly)),
+    Ex is Lx - max(-Hx, min(Hx, Lx)),
+    Ey is Ly - max(-Hy, min(Hy, Ly)),
     tolerance(Tol),
-    (Lx-Qx)**2 + (Ly-Qy)**2 < (Radius - Tol)**2.
+    Inner is Radius - Tol,
+    Ex*Ex + Ey*Ey < Inner*Inner.
 
 %!  point_in_box(+X, +Y, +Box) is semidet.
 %

@@ -90,6 +90,14 @@ fixed_reason(Obj, too_heavy) :-
     Mass*G*Mu > MaxForce.
 
 motion_direction(Obj, Dx, Dy) :-
+    atom(Obj),
+    !,
+    inferred_from_k(motion_direction, Obj, X-Y, motion_direction_in_k(Obj, X, Y), Directions),
+    member(Dx-Dy, Directions).
+motion_direction(Obj, Dx, Dy) :-
+    motion_direction_in_k(Obj, Dx, Dy).
+
+motion_direction_in_k(Obj, Dx, Dy) :-
     related(Obj, hasElement, Drive),
     individual_of(Drive, 'WheelDrive'),
     unit_vector(Drive, rollingDirectionX, rollingDirectionY, Dx, Dy).
@@ -126,6 +134,14 @@ graspable(Obj, Nx, Ny) :-
     2*Half =< GraspWidth.
 
 part(Obj, Part, Nx, Ny) :-
+    atom(Obj),
+    !,
+    inferred_from_k(part, Obj, P-X-Y, part_in_k(Obj, P, X, Y), Parts),
+    member(Part-Nx-Ny, Parts).
+part(Obj, Part, Nx, Ny) :-
+    part_in_k(Obj, Part, Nx, Ny).
+
+part_in_k(Obj, Part, Nx, Ny) :-
     related(Obj, hasElement, Part),
     individual_of(Part, 'ObjectPart'),
     unit_vector(Part, faceNormalX, faceNormalY, Nx, Ny).
@@ -305,6 +321,9 @@ goal_region(Cx, Cy, Radius) :-
 %          goal region around it.
 
 task_knowledge(Robot, Radius, MaxForce, MaxSpeed) :-
+    inferred_from_k(task_knowledge, scene, t(R, Ra, F, S), task_knowledge_in_k(R, Ra, F, S), [t(Robot, Radius, MaxForce, MaxSpeed)]).
+
+task_knowledge_in_k(Robot, Radius, MaxForce, MaxSpeed) :-
     (   individual_of(Goal, 'GoalState'), related(Goal, stateOfRobot, R)
     ->  Robot = R
     ;   scene_name(Scene), existence_error(goal_state, Scene)

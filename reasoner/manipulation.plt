@@ -108,6 +108,25 @@ test(task_knowledge, [R, Radius, F] == [gripper_robot, 0.5, 10.0]) :-
 
 :- end_tests(manipulation_region).
 
+:- begin_tests(answers_of_k, [setup(load_fixture), cleanup(load_fixture)]).
+
+%   what K alone answers is inferred once per loaded K: another scene's K gives its own answers
+test(each_scene_its_own, Answers == [gripper_robot-[crate_nx, crate_ny, crate_px, crate_py],
+                                     robot-[car_front, car_left, car_rear, car_right],
+                                     gripper_robot-[crate_nx, crate_ny, crate_px, crate_py]]) :-
+    module_property(test_world, file(File)),
+    file_directory_name(File, Dir),
+    atomic_list_concat([Dir, '/../scenes/paper_room/paper_room.owl'], PaperRoom),
+    findall(Robot-Parts,
+            ( member(Scene, [fixture, PaperRoom, fixture]),
+              (   Scene == fixture -> load_fixture ; load_scene(Scene) ),
+              task_knowledge(Robot, _, _, _),
+              (   Scene == fixture -> Body = crate ; Body = car ),
+              findall(P, manipulation:part(Body, P, _, _), Ps), msort(Ps, Parts) ),
+            Answers).
+
+:- end_tests(answers_of_k).
+
 :- begin_tests(carrying, [setup(load_fixture), cleanup(set_fixture_world([]))]).
 
 test(gripper_of_the_robot, [P, W, D] == [2.0, 0.3, 0.3]) :-

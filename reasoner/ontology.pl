@@ -6,7 +6,8 @@
             individual_of/2,            % ?Name, +ClassLocalName
             members_of_class/2,         % +ClassLocalName, -Names
             value/3,                    % +Name, +PropertyLocalName, -Value
-            related/3                   % ?Name, +PropertyLocalName, ?OtherName
+            related/3,                  % ?Name, +PropertyLocalName, ?OtherName
+            inferred_from_k/5           % +Question, +Of, ?Template, :Goal, -Answers
           ]).
 :- use_module(library(semweb/rdf_db)).
 :- use_module(library(semweb/rdfs)).
@@ -30,6 +31,7 @@ manip_iri(Local, IRI) :-
 :- dynamic class_memoized/1.   % class_memoized(Class): both memos hold Class
 :- dynamic value_memo/3.       % value_memo(Name, Property, some(Value) or none): memo of value/3
 :- dynamic related_memo/3.     % related_memo(Name, Property, Others): memo of related/3
+:- dynamic k_memo/3.           % k_memo(Question, Of, Answers): memo of inferred_from_k/5
 
 %   K changes only when an OWL file is loaded, so what is read from it is
 %   remembered until the next load_ontology/1 or load_scene/1. Only what K
@@ -40,7 +42,8 @@ forget_memos :-
     retractall(class_member(_, _)),
     retractall(class_memoized(_)),
     retractall(value_memo(_, _, _)),
-    retractall(related_memo(_, _, _)).
+    retractall(related_memo(_, _, _)),
+    retractall(k_memo(_, _, _)).
 
 %!  load_ontology(+File) is det.
 %
@@ -158,6 +161,24 @@ members_of_class(Class, Names) :-
         ;   true
         )
     ).
+
+%!  inferred_from_k(+Question, +Of, ?Template, :Goal, -Answers) is det.
+%
+%   Answers is findall(Template, Goal) for a Goal that K alone answers (no
+%   world fact): question Question (an atom) of Of (an atom, e.g. the
+%   object asked about), asked once per loaded K. A Goal that raises an
+%   error keeps nothing: it is asked again the next time (an error may be
+%   the query's time limit, not K's).
+
+:- meta_predicate inferred_from_k(+, +, ?, 0, -).
+
+inferred_from_k(Question, Of, Template, Goal, Answers) :-
+    (   k_memo(Question, Of, Known)
+    ->  true
+    ;   findall(Template, Goal, Known),
+        with_mutex(ontology_memo, ( k_memo(Question, Of, _) -> true ; assertz(k_memo(Question, Of, Known)) ))
+    ),
+    Answers = Known.
 
 known_resource(IRI) :-
     once(( rdf(IRI, _, _) ; rdf(_, _, IRI) )).

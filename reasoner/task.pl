@@ -374,10 +374,14 @@ push_spot(S, Body, box(Cx, Cy, Yaw, Hx, Hy), Spot) :-
     SHx is RHx + Margin, SHy is RHy + Margin,
     Lx is SHx - Hx,
     Spacing is Hy / Spots,
+    % every spot lies in the strip along the face: only the bodies overlapping it can be in a spot's way
+    StripHy is Hy + SHy,
+    box_to_world(pose(Cx, Cy, Yaw), box(Lx, 0.0, 0.0, SHx, StripHy), Strip),
+    bodies_overlapping(S, Strip, [Body], Near),
     spot_offset(Spots, K),
     Ly is K * Spacing,
     box_to_world(pose(Cx, Cy, Yaw), box(Lx, Ly, 0.0, SHx, SHy), Spot),
-    in_the_way(S, Spot, [Body], []),
+    \+ ( member(overlap(_, _, BodyBox), Near), boxes_overlap(Spot, BodyBox) ),
     !.
 
 spot_margin(0.01).              % m between a push spot's robot and the bodies beside it
@@ -395,14 +399,23 @@ spot_offset(Spots, K) :-
 %   and Except aside) overlapping Box in S; fails when a fixed one does.
 
 in_the_way(S, Box, Except, Blockers) :-
+    bodies_overlapping(S, Box, Except, Found),
+    findall(B, ( member(overlap(B, Anchored, _), Found), \+ always_fixed(B, Anchored) ), Blockers),
+    length(Found, N),
+    length(Blockers, N).
+
+%   bodies_overlapping(+S, +Box, +Except, -Found): overlap(Body, Anchored, BodyBox) for each body (the robot
+%   and Except aside) whose footprint BodyBox in S overlaps Box, in the world's order.
+
+bodies_overlapping(S, Box, Except, Found) :-
     task_knowledge(Robot, _, _, _),
-    findall(B-Anchored, ( world_body(B, Pose0, size(Hx, Hy, _), _, Anchored),
-                          B \== Robot, \+ memberchk(B, Except),
-                          moved_pose(S, B, Pose0, pose(X, Y, Yaw)),
-                          boxes_overlap(Box, box(X, Y, Yaw, Hx, Hy)) ),
-            Found),
-    forall(member(B-Anchored, Found), \+ always_fixed(B, Anchored)),
-    pairs_keys(Found, Blockers).
+    findall(overlap(B, Anchored, BodyBox),
+            ( world_body(B, Pose0, size(Hx, Hy, _), _, Anchored),
+              B \== Robot, \+ memberchk(B, Except),
+              moved_pose(S, B, Pose0, pose(X, Y, Yaw)),
+              BodyBox = box(X, Y, Yaw, Hx, Hy),
+              boxes_overlap(Box, BodyBox) ),
+            Found).
 
 %   needed_push(+S, +Body, +Element, +Target, +Dx, +Dy, +Margin, -Distance):
 %   how far Body must be pushed along (Dx, Dy) to clear Target by Margin.
