@@ -400,9 +400,8 @@ spot_offset(Spots, K) :-
 
 in_the_way(S, Box, Except, Blockers) :-
     bodies_overlapping(S, Box, Except, Found),
-    findall(B, ( member(overlap(B, Anchored, _), Found), \+ always_fixed(B, Anchored) ), Blockers),
-    length(Found, N),
-    length(Blockers, N).
+    \+ ( member(overlap(B, Anchored, _), Found), always_fixed(B, Anchored) ),
+    findall(B, member(overlap(B, _, _), Found), Blockers).
 
 %   bodies_overlapping(+S, +Box, +Except, -Found): overlap(Body, Anchored, BodyBox) for each body (the robot
 %   and Except aside) whose footprint BodyBox in S overlaps Box, in the world's order.
