@@ -31,6 +31,24 @@ void pause(unsigned int& spins)
   std::this_thread::yield();
 }
 
+/** The order lock. It is held for a draw or an addition, microseconds, so a thread that wants it waits in pause()
+ * instead of sleeping in the kernel, whose wake-up costs about as much as a propagation (a virtual machine's
+ * halted core). */
+class OrderLock
+{
+public:
+  void lock()
+  {
+    for (unsigned int spins = 0; locked_.exchange(true, std::memory_order_acquire);)
+      while (locked_.load(std::memory_order_relaxed))
+        pause(spins);
+  }
+  void unlock() { locked_.store(false, std::memory_order_release); }
+
+private:
+  std::atomic<bool> locked_{false};
+};
+
 /** One run(): what its threads share. */
 class Pipeline
 {
@@ -94,7 +112,7 @@ private:
     {
       size_t slot = 0;
       {
-        std::unique_lock<std::mutex> lock(order_);
+        std::unique_lock<OrderLock> lock(order_);
         for (unsigned int spins = 0; !interchangeable_worlds_ && !stopping_ && drawn_ % n != w;)
         {
           lock.unlock();  // expansion k is world k mod n's
@@ -218,7 +236,7 @@ private:
   const bool interchangeable_worlds_;
   const size_t slots_;
   std::vector<std::atomic<int>> slot_states_;
-  std::mutex order_;  ///< held while drawing and adding; guards what follows
+  OrderLock order_;  ///< held while drawing and adding; guards what follows
   size_t drawn_{0};
   size_t added_{0};
   size_t revised_{0};  ///< expansions propagated again
