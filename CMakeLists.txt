@@ -189,6 +189,10 @@ if(CATKIN_ENABLE_TESTING)
     COMMAND "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/test_benchmark_smoke.py ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/benchmark-smoke.xml"
     DEPENDENCIES plan_once)
 
+  catkin_run_tests_target(benchmark threads benchmark-threads.xml
+    COMMAND "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/test_benchmark_threads.py ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/benchmark-threads.xml"
+    DEPENDENCIES plan_once)
+
   add_rostest_gtest(test_reasoner_services test/reasoner_services.test test/test_reasoner_services.cpp)
   target_link_libraries(test_reasoner_services op_ros ${catkin_LIBRARIES})
   add_dependencies(test_reasoner_services ${PROJECT_NAME}_generate_messages_cpp reasoner_node)

@@ -11,8 +11,8 @@
 namespace ontological_planner::core
 {
 /**
- * \brief The worlds a one-tree planner (BatchRRT, BatchKPIECE1, StateGuidedSST, BatchEST, BatchPDST) propagates its expansions in, and the order
- * its threads draw, propagate and add them in.
+ * \brief The worlds a one-tree planner (BatchRRT, BatchKPIECE1, StateGuidedSST, BatchEST, BatchPDST) propagates
+ * its expansions in, and the order its threads draw, propagate and add them in.
  *
  * The worlds are those of the propagators, the space informations of separate planning setups over the same
  * scene and knowledge (one per thread; world 0 the calling thread's). Propagation in them must touch nothing
@@ -20,11 +20,13 @@ namespace ontological_planner::core
  *
  * run() is a pipeline without rounds: each thread, as it comes free, draws the next expansion, propagates it in
  * its world while the other threads draw, add and propagate, and comes back for the next. Draws and additions
- * happen one at a time, in the order of the expansions: expansion k is drawn right after expansion k - w is
- * added, w the window of the tree as it stands (window()), so the draw of k sees exactly the results of the
- * expansions before k - w + 1, whatever the threads' timing. With interchangeable worlds (a propagation gives the
- * same in any of them) any thread propagates any expansion; otherwise expansion k is world k mod n's. Either way
- * the same draws give the same tree. With one world it is the planner's plain loop: draw, propagate, add.
+ * happen one at a time (under a lock a waiting thread spins for, since a draw or an addition takes microseconds and
+ * a thread put to sleep and woken again about a propagation's time), in the order of the expansions: expansion k is
+ * drawn right after expansion k - w is added, w the window of the tree as it stands (window()), so the draw of k
+ * sees exactly the results of the expansions before k - w + 1, whatever the threads' timing. With interchangeable
+ * worlds (a propagation gives the same in any of them) any thread propagates any expansion; otherwise expansion k
+ * is world k mod n's. Either way the same draws give the same tree. With one world it is the planner's plain loop:
+ * draw, propagate, add.
  *
  * A planner whose draws take their random part whatever the tree holds (RRT without knowledge: target, control,
  * duration) can grow exactly the tree of its plain loop: its revise step, right before an addition, redraws the
