@@ -43,7 +43,7 @@ test(known_names_are_remembered, [setup(load_fixture), true(After > Before)]) :-
     memo_count(After).
 test(scene_name, S == fixture_scene) :-
     scene_loaded(S).
-test(another_scene_replaces_remembered_answers, [cleanup(load_fixture)]) :-
+test(another_scene_replaces_remembered_answers, [nondet, cleanup(load_fixture)]) :-
     value(goal_area, regionRadius, _),
     findall(N, individual_of(N, 'FixedObject'), [pillar]),
     related(trolley, hasElement, _),

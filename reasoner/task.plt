@@ -37,7 +37,7 @@ test(too_heavy, [O, F, M] == [safe_box, 490.5, 10.0]) :-
     set_fixture_world([crate-pose(1.0, -1.0, 0.0), safe_box-pose(0.6, 0.0, 0.0)]),
     goal_infeasible(O, fixed(too_heavy(F0, M))),
     F is round(F0*10)/10.
-test(goal_inside_a_fixed_body, R == goal_inside(pillar)) :-
+test(goal_inside_a_fixed_body, [nondet, R == goal_inside(pillar)]) :-
     % a pillar 1.6 m wide round the goal circle (radius 0.5)
     fixture_world([crate-pose(1.0, -1.0, 0.0), pillar-pose(0.1, 0.0, 0.0)], world(Bodies0, Goal, Physics)),
     select(body(pillar, Pose, _, Mass, Anchored), Bodies0, Others),
