@@ -193,6 +193,9 @@ if(CATKIN_ENABLE_TESTING)
     COMMAND "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/test_benchmark_threads.py ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/benchmark-threads.xml"
     DEPENDENCIES plan_once)
 
+  catkin_run_tests_target(report failures report-failures.xml
+    COMMAND "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/test_report_failures.py ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/report-failures.xml")
+
   add_rostest_gtest(test_reasoner_services test/reasoner_services.test test/test_reasoner_services.cpp)
   target_link_libraries(test_reasoner_services op_ros ${catkin_LIBRARIES})
   add_dependencies(test_reasoner_services ${PROJECT_NAME}_generate_messages_cpp reasoner_node)

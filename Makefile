@@ -38,6 +38,7 @@ test: build
 	  { tail -40 $(WS)/test.log; echo "tests could not be built or run: see $(WS)/test.log"; exit 1; }
 	cd $(WS) && $(ENV) && catkin_test_results --all build/test_results > $(WS)/test_results.txt; status=$$?; \
 	  grep -vE '^Summary' $(WS)/test_results.txt | grep -vE ': [0-9]+ tests, 0 errors, 0 failures' | tail -80; \
+	  /usr/bin/python3 $(ROOT)/test/report_failures.py $(WS)/build/test_results; \
 	  summary=$$(grep '^Summary' $(WS)/test_results.txt); echo "$$summary"; \
 	  tests=$$(echo "$$summary" | sed -E 's/Summary: ([0-9]+) tests.*/\1/'); \
 	  failed=$$(echo "$$summary" | sed -E 's/.* ([0-9]+) errors, ([0-9]+) failures.*/\1+\2/'); \

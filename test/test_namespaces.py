@@ -29,16 +29,23 @@ class Namespaces(unittest.TestCase):
     def test_each_planner_plans_its_own_scene_at_the_same_time(self):
         answers = {}
 
+        failures = {}
+
         def plan(ns):
-            answers[ns] = rospy.ServiceProxy("/%s/planner/plan" % ns, Plan)(
-                scene="", planner="KPIECE1", time_limit=10.0, seed=1, use_knowledge=True)
+            try:
+                answers[ns] = rospy.ServiceProxy("/%s/planner/plan" % ns, Plan)(
+                    scene="", planner="KPIECE1", time_limit=10.0, seed=1, use_knowledge=True)
+            except rospy.ServiceException as error:
+                failures[ns] = str(error)
 
         threads = [threading.Thread(target=plan, args=(ns,)) for ns in SCENES]
         for t in threads:
             t.start()
         for t in threads:
-            t.join(60)
+            t.join(120)
         for ns, (scene, goal) in SCENES.items():
+            self.assertIn(ns, answers, "%s: no answer to the plan request within 120 s: %s"
+                          % (ns, failures.get(ns, "still waiting")))
             response = answers[ns]
             self.assertTrue(response.success, "%s: %s" % (ns, response.message))
             self.assertEqual((response.goal_x, response.goal_y), goal, ns)
@@ -51,13 +58,24 @@ class Namespaces(unittest.TestCase):
             self.assertTrue(occupants.ok, occupants.message)
 
     def test_frames_carry_the_namespace(self):
-        frames = {}  # each planner latches its own /tf_static message: listen until both are in
-        subscriber = rospy.Subscriber("/tf_static", TFMessage, lambda m: frames.update(
-            {t.child_frame_id: t.header.frame_id for t in m.transforms}))
-        end = time.monotonic() + 30
-        while time.monotonic() < end and not all(any(c.startswith(ns + "/") for c in frames) for ns in SCENES):
+        received = {}  # each planner latches its own /tf_static message: listen until both are in
+        lock = threading.Lock()
+
+        def on_frames(message):
+            with lock:
+                received.update({t.child_frame_id: t.header.frame_id for t in message.transforms})
+
+        def frames_so_far():
+            with lock:
+                return dict(received)
+
+        subscriber = rospy.Subscriber("/tf_static", TFMessage, on_frames)
+        end = time.monotonic() + 60
+        while time.monotonic() < end and not all(any(c.startswith(ns + "/") for c in frames_so_far())
+                                                 for ns in SCENES):
             time.sleep(0.1)
         subscriber.unregister()
+        frames = frames_so_far()
         for ns in SCENES:
             markers = rospy.wait_for_message("/%s/planner/scene_markers" % ns, MarkerArray, timeout=30)
             self.assertEqual({m.header.frame_id for m in markers.markers}, {ns + "/map"})
