@@ -139,7 +139,10 @@ void PhysicsWorld::createWorld()
   // a stepping implementation of the world's own: ODE's default one is shared by every world of the process
   threading_ = dThreadingAllocateSelfThreadedImplementation();
   dWorldSetStepThreadingImplementation(world_, dThreadingImplementationGetFunctions(threading_), threading_);
-  space_ = dHashSpaceCreate(nullptr);
+  // sweep and prune along x, then y: it keeps its sort buffers from step to step, where ODE's hash space
+  // allocates and frees its table in every collide (about a tenth of a PDST propagation); the pairs it finds are
+  // the same (those whose boxes overlap), and step() sorts them
+  space_ = dSweepAndPruneSpaceCreate(nullptr, dSAP_AXES_XYZ);
   contacts_ = dJointGroupCreate(0);
   dWorldSetGravity(world_, 0, 0, 0);  // planar: floor friction is modelled by joint motors
   dWorldSetCFM(world_, cfm_);
