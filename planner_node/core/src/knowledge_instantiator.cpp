@@ -47,30 +47,42 @@ KnowledgeInstantiator::KnowledgeInstantiator(Reasoner& reasoner, const Scene& sc
 
 std::string KnowledgeInstantiator::situation(const std::vector<Pose2D>& poses, std::optional<size_t> held) const
 {
+  return situationKey(poses, held);
+}
+
+const std::string& KnowledgeInstantiator::situationKey(const std::vector<Pose2D>& poses,
+                                                       std::optional<size_t> held) const
+{
   box_poses_.resize(poses.size(), Pose2D{std::nan(""), 0.0, 0.0});
   world_boxes_.resize(poses.size());
+  const size_t regions = knowledge_.regions.size();
+  region_boxes_.resize(regions + knowledge_.grasp_regions.size());
+  const auto regionAt = [&](size_t r) -> const RegionModel& {
+    return r < regions ? knowledge_.regions[r] : knowledge_.grasp_regions[r - regions];
+  };
+  // the rules consult region validity of constraint-oriented bodies only
+  const auto consulted = [&](size_t r) {
+    return r >= regions || knowledge_.classes[regionAt(r).body] == BodyClass::Constrained;
+  };
   for (size_t b = 0; b < poses.size(); ++b)
     if (!(poses[b].x == box_poses_[b].x && poses[b].y == box_poses_[b].y && poses[b].yaw == box_poses_[b].yaw))
     {
       box_poses_[b] = poses[b];
       world_boxes_[b] = toWorld(poses[b], body_boxes_local_[b]);
+      for (size_t r = 0; r < region_boxes_.size(); ++r)
+        if (regionAt(r).body == b && consulted(r))
+          region_boxes_[r] = toWorld(poses[b], regionAt(r).local);
     }
   const std::vector<PlanarBox>& boxes = world_boxes_;
-  std::string key;
-  key.reserve(knowledge_.regions.size() * poses.size() + poses.size());
-  for (const auto& region : knowledge_.regions)
+  std::string& key = key_;
+  key.clear();
+  for (size_t r = 0; r < region_boxes_.size(); ++r)
   {
-    if (knowledge_.classes[region.body] != BodyClass::Constrained)
-      continue;  // the rules consult region validity of constraint-oriented bodies only
-    const PlanarBox world = toWorld(poses[region.body], region.local);
+    if (!consulted(r))
+      continue;
+    const size_t body = regionAt(r).body;
     for (size_t b = 0; b < poses.size(); ++b)
-      key.push_back(b != region.body && b != knowledge_.robot && boxesOverlap(world, boxes[b]) ? '1' : '0');
-  }
-  for (const auto& region : knowledge_.grasp_regions)
-  {
-    const PlanarBox world = toWorld(poses[region.body], region.local);
-    for (size_t b = 0; b < poses.size(); ++b)
-      key.push_back(b != region.body && b != knowledge_.robot && boxesOverlap(world, boxes[b]) ? '1' : '0');
+      key.push_back(b != body && b != knowledge_.robot && boxesOverlap(region_boxes_[r], boxes[b]) ? '1' : '0');
   }
   const double r = knowledge_.task.goal_radius;
   for (size_t b = 0; b < poses.size(); ++b)
@@ -102,7 +114,7 @@ std::shared_ptr<const InstantiatedKnowledge> KnowledgeInstantiator::instantiate(
 {
   const ScopeTimer timer(statistics_.seconds);
   ++statistics_.instantiations;
-  const std::string key = situation(poses, held);
+  const std::string& key = situationKey(poses, held);
   const auto hit = cache_.find(key);
   bool plan_missing = false;
   if (hit != cache_.end() && mode_ == Mode::Cached)

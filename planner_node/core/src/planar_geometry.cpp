@@ -6,25 +6,33 @@
 
 namespace ontological_planner::core
 {
-void project(const PlanarBox& b, double ux, double uy, double& lo, double& hi)
-{
-  const double centre = b.cx * ux + b.cy * uy;
-  const double c = std::cos(b.yaw), s = std::sin(b.yaw);
-  const double radius = b.hx * std::abs(c * ux + s * uy) + b.hy * std::abs(-s * ux + c * uy);
-  lo = centre - radius;
-  hi = centre + radius;
-}
-
 namespace
 {
 constexpr double kTolerance = 1e-9;
 
-bool overlapOnAxis(const PlanarBox& a, const PlanarBox& b, double angle)
+/** A unit vector by its angle's cosine and sine. */
+struct Direction
 {
-  const double ux = std::cos(angle), uy = std::sin(angle);
+  double c, s;
+};
+
+Direction directionOf(double angle) { return {std::cos(angle), std::sin(angle)}; }
+
+/** project(), with the cosine and sine of the box's yaw given. */
+void projectTurned(const PlanarBox& b, const Direction& yaw, const Direction& u, double& lo, double& hi)
+{
+  const double centre = b.cx * u.c + b.cy * u.s;
+  const double radius = b.hx * std::abs(yaw.c * u.c + yaw.s * u.s) + b.hy * std::abs(-yaw.s * u.c + yaw.c * u.s);
+  lo = centre - radius;
+  hi = centre + radius;
+}
+
+bool overlapOnAxis(const PlanarBox& a, const Direction& a_yaw, const PlanarBox& b, const Direction& b_yaw,
+                   const Direction& axis)
+{
   double a_lo, a_hi, b_lo, b_hi;
-  project(a, ux, uy, a_lo, a_hi);
-  project(b, ux, uy, b_lo, b_hi);
+  projectTurned(a, a_yaw, axis, a_lo, a_hi);
+  projectTurned(b, b_yaw, axis, b_lo, b_hi);
   return a_lo < b_hi - kTolerance && b_lo < a_hi - kTolerance;
 }
 
@@ -44,6 +52,11 @@ double distanceToBox(const PlanarBox& box, double x, double y)
   return std::hypot(lx - qx, ly - qy);
 }
 }  // namespace
+
+void project(const PlanarBox& b, double ux, double uy, double& lo, double& hi)
+{
+  projectTurned(b, directionOf(b.yaw), {ux, uy}, lo, hi);
+}
 
 std::array<double, 2> pointOf(const PlanarBox& box, double lx, double ly)
 {
@@ -71,10 +84,10 @@ bool boxesOverlap(const PlanarBox& a, const PlanarBox& b)
   const double reach = std::sqrt(a.hx * a.hx + a.hy * a.hy) + std::sqrt(b.hx * b.hx + b.hy * b.hy);
   if (dx * dx + dy * dy >= reach * reach)
     return false;
-  for (const double angle : {a.yaw, a.yaw + M_PI / 2, b.yaw, b.yaw + M_PI / 2})
-    if (!overlapOnAxis(a, b, angle))
-      return false;
-  return true;
+  // the separating axes are the boxes' own: each cosine and sine is taken once
+  const Direction a_yaw = directionOf(a.yaw), b_yaw = directionOf(b.yaw);
+  return overlapOnAxis(a, a_yaw, b, b_yaw, a_yaw) && overlapOnAxis(a, a_yaw, b, b_yaw, directionOf(a.yaw + M_PI / 2)) &&
+         overlapOnAxis(a, a_yaw, b, b_yaw, b_yaw) && overlapOnAxis(a, a_yaw, b, b_yaw, directionOf(b.yaw + M_PI / 2));
 }
 
 bool boxCircleOverlap(const PlanarBox& box, double cx, double cy, double r)

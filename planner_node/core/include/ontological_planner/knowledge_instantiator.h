@@ -96,6 +96,9 @@ public:
   static constexpr size_t kReplansPerSituation = 4;
 
 private:
+  /** situation() in key_, rebuilt by each call: a key without an allocation of its own. */
+  const std::string& situationKey(const std::vector<Pose2D>& poses, std::optional<size_t> held) const;
+
   /** What the cache holds for a situation. */
   struct CachedSituation
   {
@@ -126,6 +129,9 @@ private:
   std::vector<PlanarBox> body_boxes_local_;  ///< bounding box of each body in its own frame
   mutable std::vector<Pose2D> box_poses_;    ///< the pose each of world_boxes_ was computed for
   mutable std::vector<PlanarBox> world_boxes_;  ///< each body's box at box_poses_: bodies at rest keep theirs
+  /// each manipulation region's box, then each grasp region's, at the pose of its body in box_poses_
+  mutable std::vector<PlanarBox> region_boxes_;
+  mutable std::string key_;  ///< the last situationKey()
   std::unordered_map<std::string, CachedSituation> cache_;
   Statistics statistics_;
 };
