@@ -5,6 +5,10 @@
 
 #include <ompl/util/RandomNumbers.h>
 
+#include <optional>
+#include <set>
+#include <string>
+
 using namespace test_support;
 
 namespace
@@ -248,4 +252,43 @@ TEST(KnowledgeInstantiator, WithAGripperEachWorldAsksForItself)
   second.instantiate(poses);
   EXPECT_EQ(first.statistics().reasoner_queries, 1u);
   EXPECT_EQ(second.statistics().reasoner_queries, 1u);
+}
+
+TEST(KnowledgeInstantiator, TheSituationKeptFromCallToCallIsTheOneComputedAfresh)
+{
+  // situation() keeps the characters of the bodies that did not move since its last call. Worlds in which one or
+  // two bodies move at a time (into and out of regions and the goal), and jumps back to earlier worlds: each key
+  // equals that of an instantiator that never saw poses before
+  for (const std::string& name : {std::string("paper_room"), std::string("chain_3"), std::string("carry_to_target")})
+  {
+    const Scene scene = loadScene(kSource + "/scenes/" + name + "/scene.yaml");
+    PlanningOptions options;
+    PlanningSetup setup(scene, reasoner(), options);
+    std::vector<Pose2D> poses;
+    setup.physics().poses(setup.initialState()->as<ompl::base::RealVectorStateSpace::StateType>()->values, poses);
+    KnowledgeInstantiator kept(reasoner(), scene, setup.knowledge(), KnowledgeInstantiator::Mode::Cached);
+    ompl::RNG rng(3);
+    std::vector<std::vector<Pose2D>> worlds;
+    std::set<std::string> situations;
+    for (int i = 0; i < 600; ++i)
+    {
+      if (i % 7 == 6)
+        poses = worlds[static_cast<size_t>(rng.uniformInt(0, static_cast<int>(worlds.size()) - 1))];
+      else
+        for (int moved = rng.uniformInt(1, 2); moved > 0; --moved)
+        {
+          const auto b = static_cast<size_t>(rng.uniformInt(0, static_cast<int>(poses.size()) - 1));
+          poses[b] = {scene.goal_x + rng.uniformReal(-1.0, 1.0), scene.goal_y + rng.uniformReal(-1.0, 1.0),
+                      rng.uniformReal(-M_PI, M_PI)};
+        }
+      worlds.push_back(poses);
+      const std::optional<size_t> held =
+          setup.knowledge().canPick() && i % 3 == 0 ? std::optional<size_t>(1) : std::nullopt;
+      KnowledgeInstantiator fresh(reasoner(), scene, setup.knowledge(), KnowledgeInstantiator::Mode::Cached);
+      const std::string key = kept.situation(poses, held);
+      ASSERT_EQ(key, fresh.situation(poses, held)) << name << ", world " << i;
+      situations.insert(key);
+    }
+    EXPECT_GT(situations.size(), 20u) << name << ": bodies move into and out of regions and the goal";
+  }
 }

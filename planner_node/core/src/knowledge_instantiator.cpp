@@ -1,5 +1,6 @@
 #include "ontological_planner/knowledge_instantiator.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -53,43 +54,59 @@ std::string KnowledgeInstantiator::situation(const std::vector<Pose2D>& poses, s
 const std::string& KnowledgeInstantiator::situationKey(const std::vector<Pose2D>& poses,
                                                        std::optional<size_t> held) const
 {
-  box_poses_.resize(poses.size(), Pose2D{std::nan(""), 0.0, 0.0});
-  world_boxes_.resize(poses.size());
+  const size_t n = poses.size();
   const size_t regions = knowledge_.regions.size();
-  region_boxes_.resize(regions + knowledge_.grasp_regions.size());
   const auto regionAt = [&](size_t r) -> const RegionModel& {
     return r < regions ? knowledge_.regions[r] : knowledge_.grasp_regions[r - regions];
   };
-  // the rules consult region validity of constraint-oriented bodies only
-  const auto consulted = [&](size_t r) {
-    return r >= regions || knowledge_.classes[regionAt(r).body] == BodyClass::Constrained;
+  if (box_poses_.size() != n)  // the first call: every body counts as moved
+  {
+    box_poses_.assign(n, Pose2D{std::nan(""), 0.0, 0.0});
+    world_boxes_.resize(n);
+    key_rows_.clear();
+    for (size_t r = 0; r < regions + knowledge_.grasp_regions.size(); ++r)
+      if (r >= regions || knowledge_.classes[regionAt(r).body] == BodyClass::Constrained)
+        key_rows_.push_back(r);  // the rules consult region validity of constraint-oriented bodies only
+    region_boxes_.resize(key_rows_.size());
+    key_.assign((key_rows_.size() + 1) * n, '0');
+  }
+  key_.resize((key_rows_.size() + 1) * n);  // without the held body of the last call
+  const auto regionBit = [&](size_t row, size_t b) {
+    const size_t body = regionAt(key_rows_[row]).body;
+    key_[row * n + b] =
+        b != body && b != knowledge_.robot && boxesOverlap(region_boxes_[row], world_boxes_[b]) ? '1' : '0';
   };
-  for (size_t b = 0; b < poses.size(); ++b)
+  // a character changes only with the bodies it is of: those of the bodies that moved are computed again
+  moved_.clear();
+  for (size_t b = 0; b < n; ++b)
     if (!(poses[b].x == box_poses_[b].x && poses[b].y == box_poses_[b].y && poses[b].yaw == box_poses_[b].yaw))
     {
       box_poses_[b] = poses[b];
       world_boxes_[b] = toWorld(poses[b], body_boxes_local_[b]);
-      for (size_t r = 0; r < region_boxes_.size(); ++r)
-        if (regionAt(r).body == b && consulted(r))
-          region_boxes_[r] = toWorld(poses[b], regionAt(r).local);
+      moved_.push_back(b);
     }
-  const std::vector<PlanarBox>& boxes = world_boxes_;
-  std::string& key = key_;
-  key.clear();
-  for (size_t r = 0; r < region_boxes_.size(); ++r)
+  const double radius = knowledge_.task.goal_radius;
+  for (const size_t b : moved_)
   {
-    if (!consulted(r))
-      continue;
-    const size_t body = regionAt(r).body;
-    for (size_t b = 0; b < poses.size(); ++b)
-      key.push_back(b != body && b != knowledge_.robot && boxesOverlap(region_boxes_[r], boxes[b]) ? '1' : '0');
+    for (size_t row = 0; row < key_rows_.size(); ++row)
+      if (regionAt(key_rows_[row]).body == b)
+        region_boxes_[row] = toWorld(poses[b], regionAt(key_rows_[row]).local);
+    key_[key_rows_.size() * n + b] =
+        b != knowledge_.robot && boxCircleOverlap(world_boxes_[b], scene_.goal_x, scene_.goal_y, radius) ? '1' : '0';
   }
-  const double r = knowledge_.task.goal_radius;
-  for (size_t b = 0; b < poses.size(); ++b)
-    key.push_back(b != knowledge_.robot && boxCircleOverlap(boxes[b], scene_.goal_x, scene_.goal_y, r) ? '1' : '0');
+  for (size_t row = 0; row < key_rows_.size(); ++row)
+  {
+    const size_t body = regionAt(key_rows_[row]).body;
+    if (std::find(moved_.begin(), moved_.end(), body) != moved_.end())
+      for (size_t b = 0; b < n; ++b)  // the region moved: its row
+        regionBit(row, b);
+    else
+      for (const size_t b : moved_)
+        regionBit(row, b);
+  }
   if (knowledge_.canPick())
-    key += held ? std::to_string(*held) : std::string("-");
-  return key;
+    key_ += held ? std::to_string(*held) : std::string("-");
+  return key_;
 }
 
 namespace

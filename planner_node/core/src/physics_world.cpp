@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <mutex>
 #include <stdexcept>
 
@@ -113,6 +114,7 @@ PhysicsWorld::PhysicsWorld(const Scene& scene, const AbstractKnowledge& knowledg
   unstepped_.assign(scene.bodies.size(), 0);
   asleep_.assign(scene.bodies.size(), 0);
   rest_box_.resize(scene.bodies.size());
+  yaw_of_.assign(scene.bodies.size(), {{std::nan(""), 0.0, 0.0, 0.0}, 0.0});
   for (size_t i = 0; i < scene.bodies.size(); ++i)
   {
     const dGeomID geom = createBodyGeom(i);
@@ -256,7 +258,7 @@ void PhysicsWorld::writeState(const double* state)
   for (const size_t i : dynamic_)
   {
     const double* s = state + offset_[i];
-    if (unstepped_[i] && std::equal(s, s + 13, written_[i].begin()))
+    if (unstepped_[i] && std::memcmp(s, written_[i].data(), sizeof written_[i]) == 0)
       continue;  // it slept since it was given this very block: ODE holds what writing it would give
     std::copy(s, s + 13, written_[i].begin());
     unstepped_[i] = 1;
@@ -460,7 +462,13 @@ void PhysicsWorld::poses(const double* state, std::vector<Pose2D>& out) const
     else
     {
       const double* s = state + offset_[i];
-      out[i] = {s[0], s[1], quaternionYaw(s + 3)};
+      std::array<double, 4>& q = yaw_of_[i].first;
+      if (std::memcmp(s + 3, q.data(), sizeof q) != 0)  // the same bits (a body at rest): the same yaw
+      {
+        std::copy(s + 3, s + 7, q.begin());
+        yaw_of_[i].second = quaternionYaw(s + 3);
+      }
+      out[i] = {s[0], s[1], yaw_of_[i].second};
     }
   }
 }

@@ -86,7 +86,8 @@ public:
   std::shared_ptr<const InstantiatedKnowledge> instantiate(const std::vector<Pose2D>& poses,
                                                            std::optional<size_t> held = std::nullopt);
 
-  /** \brief The discrete situation of poses, as a key: one character per region x body and per body (and the held body). */
+  /** \brief The discrete situation of poses, as a key: one character per region x body and per body (and the held body).
+   * Computed again only where bodies moved since the last call (the same key as from scratch). */
   std::string situation(const std::vector<Pose2D>& poses, std::optional<size_t> held = std::nullopt) const;
 
   const Statistics& statistics() const { return statistics_; }
@@ -96,7 +97,7 @@ public:
   static constexpr size_t kReplansPerSituation = 4;
 
 private:
-  /** situation() in key_, rebuilt by each call: a key without an allocation of its own. */
+  /** situation() in key_, kept from call to call: a key without an allocation of its own. */
   const std::string& situationKey(const std::vector<Pose2D>& poses, std::optional<size_t> held) const;
 
   /** What the cache holds for a situation. */
@@ -129,9 +130,11 @@ private:
   std::vector<PlanarBox> body_boxes_local_;  ///< bounding box of each body in its own frame
   mutable std::vector<Pose2D> box_poses_;    ///< the pose each of world_boxes_ was computed for
   mutable std::vector<PlanarBox> world_boxes_;  ///< each body's box at box_poses_: bodies at rest keep theirs
-  /// each manipulation region's box, then each grasp region's, at the pose of its body in box_poses_
-  mutable std::vector<PlanarBox> region_boxes_;
-  mutable std::string key_;  ///< the last situationKey()
+  /// the regions the key has a row of: manipulation regions of constraint-oriented bodies, then grasp regions
+  mutable std::vector<size_t> key_rows_;
+  mutable std::vector<PlanarBox> region_boxes_;  ///< per key row: its region's box at its body's box_poses_
+  mutable std::vector<size_t> moved_;            ///< the bodies whose pose differs from box_poses_, this call
+  mutable std::string key_;  ///< the last situationKey(), whose characters the next call keeps where nothing moved
   std::unordered_map<std::string, CachedSituation> cache_;
   Statistics statistics_;
 };

@@ -172,6 +172,8 @@ private:
   std::vector<size_t> sleeping_;  ///< dynamic bodies asleep now
   std::vector<char> asleep_;      ///< per scene body: asleep now
   std::vector<std::array<double, 4>> rest_box_;  ///< per scene body: reach(i, 0) when it fell asleep
+  /// per scene body: the quaternion poses() last read for it, and its yaw
+  mutable std::vector<std::pair<std::array<double, 4>, double>> yaw_of_;
   std::vector<PlanarBox> footprints_;                ///< per scene body
   /** Per scene body: the state block last written to it, and whether ODE has not stepped it since (it
    *  slept): then writing the same block again would change nothing, and writeState leaves it alone. */
