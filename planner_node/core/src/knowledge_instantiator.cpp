@@ -44,6 +44,16 @@ KnowledgeInstantiator::KnowledgeInstantiator(Reasoner& reasoner, const Scene& sc
 {
   for (const auto& body : scene.bodies)
     body_boxes_local_.push_back(body.footprint());
+  for (const auto& region : knowledge.regions)
+    if (knowledge.classes[region.body] == BodyClass::Constrained)
+      key_rows_.push_back(&region);  // the rules consult region validity of constraint-oriented bodies only
+  for (const auto& region : knowledge.grasp_regions)
+    key_rows_.push_back(&region);
+  region_boxes_.resize(key_rows_.size());
+  // no body has a box yet: the first key computes every character
+  box_poses_.assign(scene.bodies.size(), Pose2D{std::nan(""), 0.0, 0.0});
+  world_boxes_.resize(scene.bodies.size());
+  key_.assign((key_rows_.size() + 1) * scene.bodies.size(), '0');
 }
 
 std::string KnowledgeInstantiator::situation(const std::vector<Pose2D>& poses, std::optional<size_t> held) const
@@ -54,27 +64,12 @@ std::string KnowledgeInstantiator::situation(const std::vector<Pose2D>& poses, s
 const std::string& KnowledgeInstantiator::situationKey(const std::vector<Pose2D>& poses,
                                                        std::optional<size_t> held) const
 {
-  const size_t n = poses.size();
-  const size_t regions = knowledge_.regions.size();
-  const auto regionAt = [&](size_t r) -> const RegionModel& {
-    return r < regions ? knowledge_.regions[r] : knowledge_.grasp_regions[r - regions];
-  };
-  if (box_poses_.size() != n)  // the first call: every body counts as moved
-  {
-    box_poses_.assign(n, Pose2D{std::nan(""), 0.0, 0.0});
-    world_boxes_.resize(n);
-    key_rows_.clear();
-    for (size_t r = 0; r < regions + knowledge_.grasp_regions.size(); ++r)
-      if (r >= regions || knowledge_.classes[regionAt(r).body] == BodyClass::Constrained)
-        key_rows_.push_back(r);  // the rules consult region validity of constraint-oriented bodies only
-    region_boxes_.resize(key_rows_.size());
-    key_.assign((key_rows_.size() + 1) * n, '0');
-  }
+  const size_t n = box_poses_.size();
   key_.resize((key_rows_.size() + 1) * n);  // without the held body of the last call
   const auto regionBit = [&](size_t row, size_t b) {
-    const size_t body = regionAt(key_rows_[row]).body;
-    key_[row * n + b] =
-        b != body && b != knowledge_.robot && boxesOverlap(region_boxes_[row], world_boxes_[b]) ? '1' : '0';
+    const bool overlaps = b != key_rows_[row]->body && b != knowledge_.robot &&
+                          boxesOverlap(region_boxes_[row], world_boxes_[b]);
+    key_[row * n + b] = overlaps ? '1' : '0';
   };
   // a character changes only with the bodies it is of: those of the bodies that moved are computed again
   moved_.clear();
@@ -89,15 +84,14 @@ const std::string& KnowledgeInstantiator::situationKey(const std::vector<Pose2D>
   for (const size_t b : moved_)
   {
     for (size_t row = 0; row < key_rows_.size(); ++row)
-      if (regionAt(key_rows_[row]).body == b)
-        region_boxes_[row] = toWorld(poses[b], regionAt(key_rows_[row]).local);
+      if (key_rows_[row]->body == b)
+        region_boxes_[row] = toWorld(poses[b], key_rows_[row]->local);
     key_[key_rows_.size() * n + b] =
         b != knowledge_.robot && boxCircleOverlap(world_boxes_[b], scene_.goal_x, scene_.goal_y, radius) ? '1' : '0';
   }
   for (size_t row = 0; row < key_rows_.size(); ++row)
   {
-    const size_t body = regionAt(key_rows_[row]).body;
-    if (std::find(moved_.begin(), moved_.end(), body) != moved_.end())
+    if (std::find(moved_.begin(), moved_.end(), key_rows_[row]->body) != moved_.end())
       for (size_t b = 0; b < n; ++b)  // the region moved: its row
         regionBit(row, b);
     else

@@ -131,7 +131,7 @@ private:
   mutable std::vector<Pose2D> box_poses_;    ///< the pose each of world_boxes_ was computed for
   mutable std::vector<PlanarBox> world_boxes_;  ///< each body's box at box_poses_: bodies at rest keep theirs
   /// the regions the key has a row of: manipulation regions of constraint-oriented bodies, then grasp regions
-  mutable std::vector<size_t> key_rows_;
+  std::vector<const RegionModel*> key_rows_;
   mutable std::vector<PlanarBox> region_boxes_;  ///< per key row: its region's box at its body's box_poses_
   mutable std::vector<size_t> moved_;            ///< the bodies whose pose differs from box_poses_, this call
   mutable std::string key_;  ///< the last situationKey(), whose characters the next call keeps where nothing moved
