@@ -273,7 +273,19 @@ clearing_plan(Steps, Cost) :-
     \+ goal_infeasible(_, _),
     task_knowledge(Robot, _, _, _),
     once(world_body(Robot, pose(RX, RY, _), _, _, _)),
-    aggregate_all(min(C, S), occupiers_cleared(Occupiers, s([], RX, RY), S, C), min(Cost, Steps)).
+    % findall, not aggregate_all(min(...)): its nb_setarg/3 would keep the global stack of every call from being
+    % given back on return, and a planner calls this thousands of times
+    findall(C-S, occupiers_cleared(Occupiers, s([], RX, RY), S, C), [C0-S0|Plans]),
+    cheapest(Plans, C0, S0, Cost, Steps).
+
+%   cheapest(+Plans, +Cost0, +Steps0, -Cost, -Steps): the first of the cheapest Cost-Steps pairs.
+
+cheapest([], Cost, Steps, Cost, Steps).
+cheapest([C-S|Plans], Cost0, Steps0, Cost, Steps) :-
+    (   C < Cost0
+    ->  cheapest(Plans, C, S, Cost, Steps)
+    ;   cheapest(Plans, Cost0, Steps0, Cost, Steps)
+    ).
 
 %!  max_clearing_depth(-Depth) is det.
 %

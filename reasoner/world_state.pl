@@ -1,5 +1,7 @@
 :- module(world_state,
           [ replace_world/1,            % +World
+            replace_world/2,            % +World, -Generation
+            move_bodies/3,              % +Generation0, +Moves, -Generation
             clear_world/0,
             world_body/5,               % ?Name, ?Pose, ?HalfExtents, ?Mass, ?Anchored
             world_goal/2,               % -X, -Y
@@ -27,7 +29,10 @@ or, with the bounds of the world the planner moves in,
     world(Bodies, goal(X, Y), physics(Friction, Gravity), bounds(Xmin, Ymin, Xmax, Ymax))
 */
 
-:- dynamic body_fact/5, goal_fact/2, physics_fact/2, bounds_fact/4.
+:- dynamic body_fact/4, pose_fact/2, goal_fact/2, physics_fact/2, bounds_fact/4.
+
+% body_fact(Name, Size, Mass, Anchored), in the order the world named the bodies (the order of world_body/5's
+% answers), and pose_fact(Name, Pose): a world that only moves bodies replaces only the poses that changed.
 
 %!  replace_world(+World) is det.
 %
@@ -39,15 +44,101 @@ or, with the bounds of the world the planner moves in,
 %          scene does not describe, or a scene object missing from World.
 
 replace_world(World) :-
+    replace_world(World, _).
+
+%!  replace_world(+World, -Generation) is det.
+%
+%   As replace_world/1; Generation names the world it set (see move_bodies/3).
+
+replace_world(World, Generation) :-
     world_parts(World, Core, Bounds),
     validate_world(Core),
     validate_bounds(Bounds),
-    Core = world(Bodies, goal(GX, GY), physics(Mu, G)),
-    clear_world,
-    forall(member(body(N, P, S, M, A), Bodies), assertz(body_fact(N, P, S, M, A))),
-    assertz(goal_fact(GX, GY)),
-    assertz(physics_fact(Mu, G)),
-    (   Bounds = bounds(X0, Y0, X1, Y1) -> assertz(bounds_fact(X0, Y0, X1, Y1)) ; true ).
+    with_mutex(world_state, store_world(Core, Bounds, Generation)).
+
+store_world(world(Bodies, goal(GX, GY), physics(Mu, G)), Bounds, Generation) :-
+    (   same_bodies(Bodies)
+    ->  forall(member(body(N, P, _, _, _), Bodies), replace_pose(N, P))
+    ;   retractall(body_fact(_, _, _, _)),
+        retractall(pose_fact(_, _)),
+        forall(member(body(N, P, S, M, A), Bodies),
+               ( assertz(body_fact(N, S, M, A)), assertz(pose_fact(N, P)) ))
+    ),
+    replace_fact(goal_fact(GX, GY)),
+    replace_fact(physics_fact(Mu, G)),
+    (   Bounds = bounds(X0, Y0, X1, Y1)
+    ->  replace_fact(bounds_fact(X0, Y0, X1, Y1))
+    ;   retractall(bounds_fact(_, _, _, _))
+    ),
+    next_generation(Generation).
+
+%!  move_bodies(+Generation0, +Moves, -Generation) is semidet.
+%
+%   Moves bodies of the world named Generation0 (by replace_world/2 or an
+%   earlier move_bodies/3): Moves is a list of move(Name, pose(X, Y, Yaw)), and
+%   every other fact stays. Generation names the world that results. Fails,
+%   changing nothing, when the current world is not Generation0 (another
+%   client changed it since, or a scene was loaded): the caller then sends
+%   the whole world with replace_world/2.
+%
+%   @error type_error(move, Move) if a move is not a move/2 term.
+%   @error existence_error(world_body, Name) for a body the world lacks.
+%   @error domain_error(finite_number(pose(Name)), V) for a bad pose.
+
+move_bodies(Generation0, Moves, Generation) :-
+    must_be(list, Moves),
+    maplist(validate_move, Moves),
+    with_mutex(world_state,
+               (   current_generation(Generation0),
+                   forall(member(move(N, P), Moves), replace_pose(N, P)),
+                   next_generation(Generation)
+               )).
+
+validate_move(Move) :-
+    (   Move = move(Name, pose(X, Y, Yaw)), atom(Name)
+    ->  true
+    ;   type_error(move, Move)
+    ),
+    (   body_fact(Name, _, _, _)
+    ->  true
+    ;   existence_error(world_body, Name)
+    ),
+    validate_pose(Name, X, Y, Yaw).
+
+% Worlds are numbered: every change of the facts above gives the next number.
+current_generation(G) :-
+    flag(world_generation, G, G).
+
+next_generation(G) :-
+    flag(world_generation, G0, G0 + 1),
+    G is G0 + 1.
+
+%   same_bodies(+Bodies): Bodies are the bodies of the current world, in its order, with the same sizes, masses and
+%   anchoring (their poses aside).
+
+same_bodies(Bodies) :-
+    findall(body(N, S, M, A), body_fact(N, S, M, A), Current),
+    Current \== [],
+    maplist(same_body, Bodies, Current).
+
+same_body(body(N, _, S, M, A), body(N0, S0, M0, A0)) :-
+    N == N0, S == S0, M == M0, A == A0.
+
+replace_pose(Name, Pose) :-
+    (   pose_fact(Name, Pose0), Pose0 == Pose
+    ->  true
+    ;   retractall(pose_fact(Name, _)),
+        assertz(pose_fact(Name, Pose))
+    ).
+
+replace_fact(Fact) :-
+    (   clause(Fact, true)
+    ->  true
+    ;   functor(Fact, Name, Arity),
+        functor(Any, Name, Arity),
+        retractall(Any),
+        assertz(Fact)
+    ).
 
 world_parts(world(Bodies, Goal, Physics, Bounds), world(Bodies, Goal, Physics), Bounds) :- !.
 world_parts(World, World, none).
@@ -65,10 +156,14 @@ validate_bounds(Bounds) :-
 %   Forgets the current world (e.g. when another scene is loaded).
 
 clear_world :-
-    retractall(body_fact(_, _, _, _, _)),
-    retractall(goal_fact(_, _)),
-    retractall(physics_fact(_, _)),
-    retractall(bounds_fact(_, _, _, _)).
+    with_mutex(world_state,
+               (   next_generation(_),
+                   retractall(body_fact(_, _, _, _)),
+                   retractall(pose_fact(_, _)),
+                   retractall(goal_fact(_, _)),
+                   retractall(physics_fact(_, _)),
+                   retractall(bounds_fact(_, _, _, _))
+               )).
 
 validate_world(World) :-
     (   World = world(Bodies, goal(GX, GY), physics(Mu, G)), is_list(Bodies)
@@ -104,21 +199,20 @@ validate_body(Body) :-
     ->  true
     ;   existence_error(scene_individual, Name)
     ),
-    (   body_fact_term(Body)
-    ->  true                            % as the current world holds it: its numbers were checked
-    ;   validate_numbers(Name, X, Y, Yaw, Hx, Hy, Hz, Mass, Anchored)
+    (   body_fact(Name, Size0, Mass0, Anchored0),
+        Size0 == size(Hx, Hy, Hz), Mass0 == Mass, Anchored0 == Anchored
+    ->  (   pose_fact(Name, Pose0), Pose0 == pose(X, Y, Yaw)
+        ->  true                        % as the current world holds it: its numbers were checked
+        ;   validate_pose(Name, X, Y, Yaw)
+        )
+    ;   validate_pose(Name, X, Y, Yaw),
+        forall(member(V, [Hx, Hy, Hz]), positive(size(Name), V)),
+        non_negative(mass(Name), Mass),
+        must_be(boolean, Anchored)
     ).
 
-validate_numbers(Name, X, Y, Yaw, Hx, Hy, Hz, Mass, Anchored) :-
-    forall(member(V, [X, Y, Yaw]), finite_number(pose(Name), V)),
-    forall(member(V, [Hx, Hy, Hz]), positive(size(Name), V)),
-    non_negative(mass(Name), Mass),
-    must_be(boolean, Anchored).
-
-body_fact_term(body(Name, Pose, Size, Mass, Anchored)) :-
-    atom(Name),
-    body_fact(Name, Pose0, Size0, Mass0, Anchored0),
-    Pose0 == Pose, Size0 == Size, Mass0 == Mass, Anchored0 == Anchored.
+validate_pose(Name, X, Y, Yaw) :-
+    forall(member(V, [X, Y, Yaw]), finite_number(pose(Name), V)).
 
 finite_number(What, V) :-
     (   rational(V)                     % integers too
@@ -141,7 +235,8 @@ non_negative(What, V) :-
 %   A body of the current world.
 
 world_body(Name, Pose, Size, Mass, Anchored) :-
-    body_fact(Name, Pose, Size, Mass, Anchored).
+    body_fact(Name, Size, Mass, Anchored),
+    pose_fact(Name, Pose).
 
 %!  world_goal(-X, -Y) is det.
 %

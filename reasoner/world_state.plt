@@ -29,6 +29,41 @@ test(duplicate_names, error(domain_error(unique_body_names, _))) :-
 test(not_a_world, error(type_error(world, foo))) :-
     replace_world(foo).
 
+test(move_bodies_moves_only_them_in_the_worlds_order, [Names, P] == [Names0, pose(2.0, 1.5, 0.5)]) :-
+    fixture_world(World),
+    replace_world(World, G0),
+    findall(N, world_body(N, _, _, _, _), Names0),
+    move_bodies(G0, [move(crate, pose(2.0, 1.5, 0.5))], G1),
+    G1 > G0,
+    findall(N, world_body(N, _, _, _, _), Names),
+    world_body(crate, P, _, _, _).
+test(move_bodies_fails_on_a_world_changed_since, [fail, cleanup(check_kept)]) :-
+    set_fixture_world([crate-pose(1.0, 1.0, 0.0)]),
+    fixture_world(World),
+    replace_world(World, G0),
+    set_fixture_world([crate-pose(1.0, 1.0, 0.0)]),  % another client: a world of its own
+    move_bodies(G0, [move(crate, pose(3.0, 3.0, 0.0))], _).
+test(move_bodies_fails_after_clear_world, fail) :-
+    fixture_world(World),
+    replace_world(World, G0),
+    clear_world,
+    move_bodies(G0, [], _).
+test(move_of_an_unknown_body, [error(existence_error(world_body, ufo)), cleanup(check_kept)]) :-
+    set_fixture_world([crate-pose(1.0, 1.0, 0.0)]),
+    fixture_world(World),
+    replace_world(World, G0),
+    move_bodies(G0, [move(crate, pose(3.0, 3.0, 0.0)), move(ufo, pose(0.0, 0.0, 0.0))], _).
+test(move_to_a_nan_pose, [error(domain_error(finite_number(pose(crate)), _)), cleanup(check_kept)]) :-
+    set_fixture_world([crate-pose(1.0, 1.0, 0.0)]),
+    fixture_world(World),
+    replace_world(World, G0),
+    Nan is nan,
+    move_bodies(G0, [move(crate, pose(Nan, 0.0, 0.0))], _).
+test(not_a_move, error(type_error(move, crate))) :-
+    fixture_world(World),
+    replace_world(World, G0),
+    move_bodies(G0, [crate], _).
+
 check_kept :-
     world_body(crate, pose(1.0, 1.0, 0.0), _, _, _).
 

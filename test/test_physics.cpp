@@ -176,3 +176,49 @@ TEST(Physics, AMotionPropagatedAStepAtATimeGoesThroughTheSameStates)
     si->freeControl(control);
   }
 }
+
+TEST(StateArena, StatesAreDistinctAlignedAndReusedOnceFreed)
+{
+  using ontological_planner::core::StateArena;
+  using StateType = ompl::base::RealVectorStateSpace::StateType;
+  constexpr unsigned int kDimension = 847;  // a 64-body world: 13 values a body and the flag
+  StateArena* arena = StateArena::create(kDimension);
+  std::vector<ompl::base::State*> states;
+  for (int i = 0; i < 100; ++i)
+  {
+    states.push_back(arena->allocate());
+    double* values = states.back()->as<StateType>()->values;
+    EXPECT_EQ(reinterpret_cast<uintptr_t>(values) % 16, 0u);
+    for (unsigned int k = 0; k < kDimension; ++k)
+      values[k] = i * 10000.0 + k;
+  }
+  for (int i = 0; i < 100; ++i)  // no state wrote over another
+    for (unsigned int k = 0; k < kDimension; k += 97)
+      ASSERT_EQ(states[static_cast<size_t>(i)]->as<StateType>()->values[k], i * 10000.0 + k);
+  const size_t mapped = arena->mappedBytes();
+  EXPECT_GE(mapped, 100 * kDimension * sizeof(double));
+  for (size_t i = 0; i < states.size(); i += 2)
+    StateArena::free(states[i]);
+  for (size_t i = 0; i < states.size(); i += 2)
+    states[i] = arena->allocate();
+  EXPECT_EQ(arena->mappedBytes(), mapped) << "freed blocks are reused before new memory is mapped";
+  arena->release();  // the owner is gone; the states stay usable until freed, the last free deletes the arena
+  states[1]->as<StateType>()->values[0] = 1.0;
+  for (auto* state : states)
+    StateArena::free(state);
+}
+
+TEST(StateArena, WorldStatesOfOneSpaceMayBeFreedByAnother)
+{
+  // racing and batch planners propagate with spaces of their own: a state goes back to the arena that made it
+  PushExperiment a(true);
+  PushExperiment b(true);
+  const ontological_planner::core::WorldStateSpace& space_a = a.setup->stateSpace();
+  const ontological_planner::core::WorldStateSpace& space_b = b.setup->stateSpace();
+  ompl::base::State* state = space_a.allocState();
+  space_a.copyState(state, a.setup->initialState().get());
+  space_b.freeState(state);
+  ompl::base::State* again = space_a.allocState();
+  EXPECT_EQ(again, state) << "the block went back to a's arena, which hands it out again";
+  space_a.freeState(again);
+}

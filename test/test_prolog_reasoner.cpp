@@ -1,10 +1,13 @@
 // gtest of the in-process reasoner (ROS-free): the C++ face of the Prolog predicates.
+#include "ontological_planner/prolog_engine.h"
 #include "ontological_planner/prolog_reasoner.h"
 #include "ontological_planner/scene.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <variant>
 #include <memory>
 
 using namespace ontological_planner::core;
@@ -22,6 +25,24 @@ WorldFacts paperRoomWorld(double car_x = 1.2)
     if (b.name == "car")
       b.x = car_x;
   return world;
+}
+
+/** The pose world_state holds for body, as Prolog writes it. */
+std::string heldPose(const std::string& body)
+{
+  const auto rows = PrologEngine::instance().solutions(
+      "world_state", "world_body",
+      {PrologArg::atom(body), PrologArg::var(), PrologArg::var(), PrologArg::var(), PrologArg::var()});
+  return rows.size() == 1 ? std::get<std::string>(rows[0][1]) : "no single body '" + body + "'";
+}
+
+/** Every body of world as world_state would hold it after replace_world/1 (floats as Prolog writes them). */
+std::vector<std::string> posesOf(const WorldFacts& world)
+{
+  std::vector<std::string> poses;
+  for (const auto& b : world.bodies)
+    poses.push_back(heldPose(b.name));
+  return poses;
 }
 
 class PrologReasonerTest : public ::testing::Test
@@ -198,4 +219,58 @@ TEST_F(PrologReasonerTest, ReloadingTheSameSceneKeepsItsWorldAnotherClearsIt)
   EXPECT_EQ(reasoner_->goalOccupants(), std::vector<std::string>{"car"});
   reasoner_->loadScene(kSource + "/scenes/corridor/corridor.owl");
   EXPECT_THROW(reasoner_->goalOccupants(), ReasonerError);
+}
+
+TEST_F(PrologReasonerTest, AWorldThatMovesBodiesSendsTheirPosesAndHoldsWhatAFullWorldWould)
+{
+  // the same world sent as moves (reasoner_) and whole (another reasoner object, after the world was cleared)
+  const std::string car_at_start = heldPose("car");
+  WorldFacts moved = paperRoomWorld(0.9);
+  moved.bodies[0].y += 0.25;
+  reasoner_->updateWorld(moved);
+  const auto incremental = posesOf(moved);
+  const auto occupants = reasoner_->goalOccupants();
+  PrologReasoner fresh(kSource + "/reasoner", {kSource + "/owl/manipulation.owl"});
+  fresh.loadScene(kSource + "/scenes/paper_room/paper_room.owl");
+  reasoner_->loadScene(kSource + "/scenes/corridor/corridor.owl");  // clears the world: nothing left to patch
+  fresh.loadScene(kSource + "/scenes/paper_room/paper_room.owl");
+  fresh.updateWorld(moved);
+  EXPECT_EQ(posesOf(moved), incremental);
+  EXPECT_EQ(fresh.goalOccupants(), occupants);
+  EXPECT_NE(heldPose("car"), car_at_start) << "the car moved from its start";
+}
+
+TEST_F(PrologReasonerTest, AWorldChangedByAnotherClientIsSentWholeNotPatched)
+{
+  PrologReasoner other(kSource + "/reasoner", {kSource + "/owl/manipulation.owl"});
+  other.updateWorld(paperRoomWorld(0.3));  // the car off the goal, behind reasoner_'s back
+  EXPECT_TRUE(reasoner_->goalOccupants().empty());
+  // reasoner_ last sent the car at 1.2: a patch of what it thinks changed would leave the car at 0.3
+  WorldFacts world = paperRoomWorld(1.2);
+  world.bodies[0].x -= 0.1;
+  reasoner_->updateWorld(world);
+  EXPECT_EQ(reasoner_->goalOccupants(), std::vector<std::string>{"car"});
+  const auto rows = PrologEngine::instance().solutions(
+      "world_state", "world_body", {PrologArg::atom("car"), PrologArg::var(), PrologArg::var(), PrologArg::var(),
+                                    PrologArg::var()});
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(std::get<std::string>(rows[0][1]).rfind("pose(1.2,", 0), 0u) << std::get<std::string>(rows[0][1]);
+}
+
+TEST_F(PrologReasonerTest, ABadPoseInAMoveIsNamedAndLosesNothing)
+{
+  const std::string car_before = heldPose("car");
+  WorldFacts world = paperRoomWorld(std::nan(""));
+  try
+  {
+    reasoner_->updateWorld(world);
+    FAIL() << "a NaN pose was accepted";
+  }
+  catch (const ReasonerError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("pose(car)"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(heldPose("car"), car_before);
+  reasoner_->updateWorld(paperRoomWorld(0.3));  // and the next world goes through
+  EXPECT_TRUE(reasoner_->goalOccupants().empty());
 }

@@ -118,7 +118,16 @@ void PrologEngine::loadModule(const std::string& file)
 void PrologEngine::callOnce(const std::string& module, const std::string& predicate, int arity,
                             const std::function<void(term_t)>& build_args)
 {
+  std::vector<PrologValue> answer;
+  if (!tryCall(module, predicate, arity, build_args, answer))
+    throw ReasonerError(module + ":" + predicate + " failed");
+}
+
+bool PrologEngine::tryCall(const std::string& module, const std::string& predicate, int arity,
+                           const std::function<void(term_t)>& build_args, std::vector<PrologValue>& answer)
+{
   attachThread();
+  const StringBufferScope buffers;
   fid_t frame = PL_open_foreign_frame();
   term_t args = PL_new_term_refs(arity);
   try
@@ -135,12 +144,16 @@ void PrologEngine::callOnce(const std::string& module, const std::string& predic
   std::string error;
   if (status == PL_S_EXCEPTION)
     error = exceptionText(PL_exception(query));
-  else if (status == PL_S_FALSE)
-    error = module + ":" + predicate + " failed";
+  const bool succeeded = status == PL_S_TRUE || status == PL_S_LAST;
+  answer.clear();
+  if (succeeded)
+    for (int i = 0; i < arity; ++i)
+      answer.push_back(readValue(args + i));
   PL_cut_query(query);
   PL_discard_foreign_frame(frame);
   if (!error.empty())
     throw ReasonerError(error);
+  return succeeded;
 }
 
 std::vector<std::vector<PrologValue>> PrologEngine::solutions(const std::string& module, const std::string& predicate,

@@ -44,17 +44,23 @@ void putCompound(term_t t, const char* name, int arity, term_t args)
   built(PL_cons_functor_v(t, PL_new_functor(PL_new_atom(name), static_cast<size_t>(arity)), args));
 }
 
-/** Builds body(Name, pose(X, Y, Yaw), size(Hx, Hy, Hz), Mass, Anchored). */
-void putBody(term_t t, const BodyFacts& body)
+/** Puts the body's name in t and pose(X, Y, Yaw) in t + 1. */
+void putNameAndPose(term_t t, const BodyFacts& body)
 {
-  term_t a = PL_new_term_refs(5);
-  if (!PL_put_chars(a, PL_ATOM | REP_UTF8, body.name.size(), body.name.c_str()))
+  if (!PL_put_chars(t, PL_ATOM | REP_UTF8, body.name.size(), body.name.c_str()))
     throw ReasonerError("body name '" + body.name + "' is not valid UTF-8");
   term_t pose = PL_new_term_refs(3);
   putFloat(pose, body.x);
   putFloat(pose + 1, body.y);
   putFloat(pose + 2, body.yaw);
-  putCompound(a + 1, "pose", 3, pose);
+  putCompound(t + 1, "pose", 3, pose);
+}
+
+/** Builds body(Name, pose(X, Y, Yaw), size(Hx, Hy, Hz), Mass, Anchored). */
+void putBody(term_t t, const BodyFacts& body)
+{
+  term_t a = PL_new_term_refs(5);
+  putNameAndPose(a, body);
   term_t size = PL_new_term_refs(3);
   putFloat(size, body.half_x);
   putFloat(size + 1, body.half_y);
@@ -64,6 +70,64 @@ void putBody(term_t t, const BodyFacts& body)
   built(PL_put_atom_chars(a + 4, body.anchored ? "true" : "false"));
   putCompound(t, "body", 5, a);
 }
+
+/** Builds world(Bodies, goal(X, Y), physics(Friction, Gravity)[, bounds(Xmin, Ymin, Xmax, Ymax)]). */
+void putWorld(term_t t, const WorldFacts& world)
+{
+  term_t list = PL_new_term_ref();
+  built(PL_put_nil(list));
+  term_t body = PL_new_term_ref();
+  for (auto it = world.bodies.rbegin(); it != world.bodies.rend(); ++it)
+  {
+    putBody(body, *it);
+    built(PL_cons_list(list, body, list));
+  }
+  term_t w = PL_new_term_refs(3);
+  built(PL_put_term(w, list));
+  term_t goal = PL_new_term_refs(2);
+  putFloat(goal, world.goal_x);
+  putFloat(goal + 1, world.goal_y);
+  putCompound(w + 1, "goal", 2, goal);
+  term_t physics = PL_new_term_refs(2);
+  putFloat(physics, world.friction);
+  putFloat(physics + 1, world.gravity);
+  putCompound(w + 2, "physics", 2, physics);
+  if (!world.has_bounds)
+  {
+    putCompound(t, "world", 3, w);
+    return;
+  }
+  term_t bounds = PL_new_term_refs(4);
+  putFloat(bounds, world.x_min);
+  putFloat(bounds + 1, world.y_min);
+  putFloat(bounds + 2, world.x_max);
+  putFloat(bounds + 3, world.y_max);
+  term_t w4 = PL_new_term_refs(4);
+  for (int k = 0; k < 3; ++k)
+    built(PL_put_term(w4 + k, w + k));
+  putCompound(w4 + 3, "bounds", 4, bounds);
+  putCompound(t, "world", 4, w4);
+}
+
+/** Whether b differs from a in the poses of its bodies at most. */
+bool sameButPoses(const WorldFacts& a, const WorldFacts& b)
+{
+  if (a.bodies.size() != b.bodies.size() || a.goal_x != b.goal_x || a.goal_y != b.goal_y ||
+      a.friction != b.friction || a.gravity != b.gravity || a.has_bounds != b.has_bounds || a.x_min != b.x_min ||
+      a.y_min != b.y_min || a.x_max != b.x_max || a.y_max != b.y_max)
+    return false;
+  for (size_t i = 0; i < a.bodies.size(); ++i)
+  {
+    const BodyFacts& p = a.bodies[i];
+    const BodyFacts& q = b.bodies[i];
+    if (p.name != q.name || p.half_x != q.half_x || p.half_y != q.half_y || p.half_z != q.half_z ||
+        p.mass != q.mass || p.anchored != q.anchored)
+      return false;
+  }
+  return true;
+}
+
+bool samePose(const BodyFacts& a, const BodyFacts& b) { return a.x == b.x && a.y == b.y && a.yaw == b.yaw; }
 }  // namespace
 
 PrologReasoner::PrologReasoner(const std::string& module_dir, const std::vector<std::string>& tbox_files)
@@ -94,41 +158,50 @@ void PrologReasoner::loadScene(const std::string& owl_file)
 
 void PrologReasoner::updateWorld(const WorldFacts& world)
 {
-  engine_.callOnce("world_state", "replace_world", 1, [&](term_t args) {
-    term_t list = PL_new_term_ref();
-    built(PL_put_nil(list));
-    term_t body = PL_new_term_ref();
-    for (auto it = world.bodies.rbegin(); it != world.bodies.rend(); ++it)
-    {
-      putBody(body, *it);
-      built(PL_cons_list(list, body, list));
-    }
-    term_t w = PL_new_term_refs(3);
-    built(PL_put_term(w, list));
-    term_t goal = PL_new_term_refs(2);
-    putFloat(goal, world.goal_x);
-    putFloat(goal + 1, world.goal_y);
-    putCompound(w + 1, "goal", 2, goal);
-    term_t physics = PL_new_term_refs(2);
-    putFloat(physics, world.friction);
-    putFloat(physics + 1, world.gravity);
-    putCompound(w + 2, "physics", 2, physics);
-    if (!world.has_bounds)
-    {
-      putCompound(args, "world", 3, w);
-      return;
-    }
-    term_t bounds = PL_new_term_refs(4);
-    putFloat(bounds, world.x_min);
-    putFloat(bounds + 1, world.y_min);
-    putFloat(bounds + 2, world.x_max);
-    putFloat(bounds + 3, world.y_max);
-    term_t w4 = PL_new_term_refs(4);
-    for (int k = 0; k < 3; ++k)
-      built(PL_put_term(w4 + k, w + k));
-    putCompound(w4 + 3, "bounds", 4, bounds);
-    putCompound(args, "world", 4, w4);
-  });
+  const std::lock_guard<std::mutex> lock(world_mutex_);
+  if (sent_ && sameButPoses(*sent_, world) && moveBodies(world))
+    return;
+  sent_.reset();
+  std::vector<PrologValue> answer;
+  if (!engine_.tryCall("world_state", "replace_world", 2, [&](term_t args) { putWorld(args, world); }, answer))
+    throw ReasonerError("world_state:replace_world failed");
+  sent_ = world;
+  sent_generation_ = static_cast<int64_t>(number(answer[1]));
+}
+
+bool PrologReasoner::moveBodies(const WorldFacts& world)
+{
+  std::vector<PrologValue> answer;
+  bool moved = false;
+  try
+  {
+    moved = engine_.tryCall("world_state", "move_bodies", 3, [&](term_t args) {
+      built(PL_put_int64(args, sent_generation_));
+      term_t list = args + 1;
+      built(PL_put_nil(list));
+      term_t move = PL_new_term_ref();
+      term_t parts = PL_new_term_refs(2);
+      for (size_t i = world.bodies.size(); i-- > 0;)
+      {
+        const BodyFacts& body = world.bodies[i];
+        if (samePose(body, sent_->bodies[i]))
+          continue;
+        putNameAndPose(parts, body);
+        putCompound(move, "move", 2, parts);
+        built(PL_cons_list(list, move, list));
+      }
+    }, answer);
+  }
+  catch (const ReasonerError&)
+  {
+    sent_.reset();
+    throw;
+  }
+  if (!moved)
+    return false;  // another client changed the world since: the whole world goes again
+  sent_ = world;
+  sent_generation_ = static_cast<int64_t>(number(answer[2]));
+  return true;
 }
 
 std::vector<ObjectClass> PrologReasoner::objectClassification(const std::string& object, const std::string& object_type,

@@ -96,10 +96,17 @@ private:
 };
 }  // namespace
 
+WorldStateSpace::~WorldStateSpace() { arena_->release(); }
+
+ompl::base::State* WorldStateSpace::allocState() const { return arena_->allocate(); }
+
+void WorldStateSpace::freeState(ompl::base::State* state) const { StateArena::free(state); }
+
 WorldStateSpace::WorldStateSpace(const PhysicsWorld& physics, const Scene& scene, double max_speed,
                                  double projection_cell, std::vector<PushedBody> pushed)
   : ompl::base::RealVectorStateSpace(static_cast<unsigned int>(physics.stateDimension() + 1))
   , physics_(physics)
+  , arena_(StateArena::create(getDimension()))
   , flag_(static_cast<unsigned int>(physics.stateDimension()))
   , projection_cell_(projection_cell)
 {

@@ -55,6 +55,13 @@ public:
                 const std::function<void(term_t)>& build_args);
 
   /**
+   * \brief Calls Module:Predicate/arity once with arguments built by build_args: false when it fails, else true with
+   * the values of its arguments as the call left them; throws if it raises.
+   */
+  bool tryCall(const std::string& module, const std::string& predicate, int arity,
+               const std::function<void(term_t)>& build_args, std::vector<PrologValue>& answer);
+
+  /**
    * \brief Stops the client query computing now and every one started later (query_server:qs_stop/0): they
    * fail with "the reasoner is shutting down". Meant for another thread than the one running the query
    * (a signal thread): that thread gets a Prolog engine for the call and gives it back.

@@ -4,6 +4,9 @@
 #include "ontological_planner/prolog_engine.h"
 #include "ontological_planner/reasoner.h"
 
+#include <cstdint>
+#include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -62,7 +65,13 @@ public:
   std::string sceneName();
 
 private:
+  /** Sends only the poses that differ from sent_'s; false when the world is no longer the one sent (unchanged). */
+  bool moveBodies(const WorldFacts& world);
+
   PrologEngine& engine_;
+  std::mutex world_mutex_;
+  std::optional<WorldFacts> sent_;  ///< the world the reasoner holds, as this object last sent it
+  int64_t sent_generation_ = 0;     ///< its number (world_state:replace_world/2, move_bodies/3)
 };
 
 }  // namespace ontological_planner::core

@@ -2,6 +2,7 @@
 #define ONTOLOGICAL_PLANNER_WORLD_STATE_SPACE_H
 
 #include "ontological_planner/physics_world.h"
+#include "ontological_planner/state_arena.h"
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
@@ -44,6 +45,14 @@ public:
 
   WorldStateSpace(const PhysicsWorld& physics, const Scene& scene, double max_speed, double projection_cell,
                   std::vector<PushedBody> pushed = {});
+  ~WorldStateSpace() override;
+  WorldStateSpace(const WorldStateSpace&) = delete;
+  WorldStateSpace& operator=(const WorldStateSpace&) = delete;
+
+  /** \brief A state from the space's StateArena (its pages mapped present, reused once freed). */
+  ompl::base::State* allocState() const override;
+  /** \brief Gives a state back to the arena that allocated it. */
+  void freeState(ompl::base::State* state) const override;
 
   double distance(const ompl::base::State* a, const ompl::base::State* b) const override;
   double getMaximumExtent() const override;
@@ -57,6 +66,7 @@ public:
 
 private:
   const PhysicsWorld& physics_;
+  StateArena* arena_;  ///< released by the destructor; deletes itself after its last state
   unsigned int flag_;
   double projection_cell_;
   std::vector<PushedBody> pushed_;  ///< the dynamic ones among those given
