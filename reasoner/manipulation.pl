@@ -15,6 +15,7 @@
 :- use_module(ontology).
 :- use_module(world_state).
 :- use_module(geometry).
+:- use_module(library(ordsets)).
 
 /** <module> Manipulation reasoning of the ontological physics-based planner
 
@@ -238,6 +239,8 @@ element_regions(Obj, Element, Regions) :-
 
 region_occupied(Obj, Region) :-
     task_knowledge(Robot, _, _, _),
+    world_bodies_near(Region, [], Near),
+    member(Other, Near),
     world_body(Other, pose(X, Y, Yaw), size(Hx, Hy, _), _, _),
     Other \== Obj,
     Other \== Robot,
@@ -297,7 +300,10 @@ cell_centre(Low, High, R, Step, C) :-
 determine_goal_region(Obj) :-
     (   ( var(Obj) ; Obj == null ) -> true ; scene_object_check(Obj) ),
     goal_region(Cx, Cy, Radius),
+    world_bodies_near(box(Cx, Cy, 0.0, Radius, Radius), [], Near),
+    sort(Near, NearSet),
     findall(O, ( scene_object(O),
+                 ord_memberchk(O, NearSet),
                  \+ goal_object(O),
                  body_box(O, Box),
                  box_circle_overlap(Box, Cx, Cy, Radius) ),

@@ -4,12 +4,14 @@
             move_bodies/3,              % +Generation0, +Moves, -Generation
             clear_world/0,
             world_body/5,               % ?Name, ?Pose, ?HalfExtents, ?Mass, ?Anchored
+            world_bodies_near/3,        % +Box, +Extra, -Names
             world_goal/2,               % -X, -Y
             world_physics/2,            % -Friction, -Gravity
             world_bounds/4              % -Xmin, -Ymin, -Xmax, -Ymax
           ]).
 :- use_module(ontology).
 :- use_module(library(ordsets)).
+:- use_module(library(pairs)).
 
 /** <module> Instantiated world facts at time t
 
@@ -29,10 +31,16 @@ or, with the bounds of the world the planner moves in,
     world(Bodies, goal(X, Y), physics(Friction, Gravity), bounds(Xmin, Ymin, Xmax, Ymax))
 */
 
-:- dynamic body_fact/4, pose_fact/2, goal_fact/2, physics_fact/2, bounds_fact/4.
+:- dynamic body_fact/4, pose_fact/2, goal_fact/2, physics_fact/2, bounds_fact/4,
+           body_index/2, grid_member/3, body_cells/2, grid_everywhere/2.
 
 % body_fact(Name, Size, Mass, Anchored), in the order the world named the bodies (the order of world_body/5's
 % answers), and pose_fact(Name, Pose): a world that only moves bodies replaces only the poses that changed.
+%
+% A grid of square cells indexes the bodies' footprints for world_bodies_near/3: grid_member(Key, Index, Name) for
+% every cell the bounding box of the body's footprint touches, body_cells(Name, Keys) for the cells of a body, and
+% body_index(Name, Index), its place in the world's order. A body wider than grid_most_cells/1 cells is
+% grid_everywhere(Index, Name) instead, among the bodies near any box.
 
 %!  replace_world(+World) is det.
 %
@@ -59,10 +67,12 @@ replace_world(World, Generation) :-
 store_world(world(Bodies, goal(GX, GY), physics(Mu, G)), Bounds, Generation) :-
     (   same_bodies(Bodies)
     ->  forall(member(body(N, P, _, _, _), Bodies), replace_pose(N, P))
-    ;   retractall(body_fact(_, _, _, _)),
-        retractall(pose_fact(_, _)),
-        forall(member(body(N, P, S, M, A), Bodies),
-               ( assertz(body_fact(N, S, M, A)), assertz(pose_fact(N, P)) ))
+    ;   forget_bodies,
+        forall(nth1(I, Bodies, body(N, P, S, M, A)),
+               ( assertz(body_fact(N, S, M, A)),
+                 assertz(body_index(N, I)),
+                 assertz(pose_fact(N, P)),
+                 index_body(N, I, P, S) ))
     ),
     replace_fact(goal_fact(GX, GY)),
     replace_fact(physics_fact(Mu, G)),
@@ -128,8 +138,74 @@ replace_pose(Name, Pose) :-
     (   pose_fact(Name, Pose0), Pose0 == Pose
     ->  true
     ;   retractall(pose_fact(Name, _)),
-        assertz(pose_fact(Name, Pose))
+        assertz(pose_fact(Name, Pose)),
+        body_fact(Name, Size, _, _),
+        body_index(Name, I),
+        reindex_body(Name, I, Pose, Size)
     ).
+
+forget_bodies :-
+    retractall(body_fact(_, _, _, _)),
+    retractall(pose_fact(_, _)),
+    retractall(body_index(_, _)),
+    retractall(grid_member(_, _, _)),
+    retractall(body_cells(_, _)),
+    retractall(grid_everywhere(_, _)).
+
+%!  world_bodies_near(+Box, +Extra, -Names) is det.
+%
+%   Names are the bodies of the current world that may overlap Box,
+%   box(X, Y, Yaw, Hx, Hy), and the bodies Extra names, in the world's order:
+%   every body whose footprint overlaps Box is among them, a few others may
+%   be (the caller tests the overlap). It looks in the grid of the bodies'
+%   footprints instead of at every body.
+
+world_bodies_near(Box, Extra, Names) :-
+    (   box_keys(Box, Keys)
+    ->  findall(I-N, ( member(K, Keys), grid_member(K, I, N) ), Gridded),
+        findall(I-N, grid_everywhere(I, N), Wide),
+        append(Gridded, Wide, Found)
+    ;   findall(I-N, body_index(N, I), Found)
+    ),
+    findall(I-N, ( member(N, Extra), body_index(N, I) ), Added),
+    append(Found, Added, All),
+    sort(All, Near),
+    pairs_values(Near, Names).
+
+index_body(Name, I, pose(X, Y, Yaw), size(Hx, Hy, _)) :-
+    (   box_keys(box(X, Y, Yaw, Hx, Hy), Keys)
+    ->  forall(member(K, Keys), assertz(grid_member(K, I, Name))),
+        assertz(body_cells(Name, Keys))
+    ;   assertz(grid_everywhere(I, Name)),
+        assertz(body_cells(Name, everywhere))
+    ).
+
+reindex_body(Name, I, pose(X, Y, Yaw), size(Hx, Hy, Hz)) :-
+    body_cells(Name, Old),
+    (   box_keys(box(X, Y, Yaw, Hx, Hy), New), New == Old
+    ->  true
+    ;   retract(body_cells(Name, Old)),
+        (   Old == everywhere
+        ->  retractall(grid_everywhere(I, Name))
+        ;   forall(member(K, Old), retractall(grid_member(K, I, Name)))
+        ),
+        index_body(Name, I, pose(X, Y, Yaw), size(Hx, Hy, Hz))
+    ).
+
+%   box_keys(+Box, -Keys): the keys of the grid cells the bounding box of Box touches, fails when they are more than
+%   grid_most_cells/1.
+
+box_keys(box(X, Y, Yaw, Hx, Hy), Keys) :-
+    grid_cell(Cell),
+    grid_most_cells(Most),
+    C is abs(cos(Yaw)), S is abs(sin(Yaw)),
+    X0 is floor((X - (C*Hx + S*Hy))/Cell), X1 is floor((X + (C*Hx + S*Hy))/Cell),
+    Y0 is floor((Y - (S*Hx + C*Hy))/Cell), Y1 is floor((Y + (S*Hx + C*Hy))/Cell),
+    (X1 - X0 + 1)*(Y1 - Y0 + 1) =< Most,
+    findall(K, ( between(X0, X1, CX), between(Y0, Y1, CY), K is CX*1000003 + CY ), Keys).
+
+grid_cell(0.5).                 % m, the side of a cell
+grid_most_cells(64).            % cells of a body or box, beyond which it is near everything
 
 replace_fact(Fact) :-
     (   clause(Fact, true)
@@ -158,8 +234,7 @@ validate_bounds(Bounds) :-
 clear_world :-
     with_mutex(world_state,
                (   next_generation(_),
-                   retractall(body_fact(_, _, _, _)),
-                   retractall(pose_fact(_, _)),
+                   forget_bodies,
                    retractall(goal_fact(_, _)),
                    retractall(physics_fact(_, _)),
                    retractall(bounds_fact(_, _, _, _))

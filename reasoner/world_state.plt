@@ -1,4 +1,5 @@
 :- use_module(world_state).
+:- use_module(geometry).
 :- use_module(test_world).
 
 :- begin_tests(world_state, [setup(load_fixture), cleanup(set_fixture_world([]))]).
@@ -48,21 +49,65 @@ test(move_bodies_fails_after_clear_world, fail) :-
     replace_world(World, G0),
     clear_world,
     move_bodies(G0, [], _).
-test(move_of_an_unknown_body, [error(existence_error(world_body, ufo)), cleanup(check_kept)]) :-
-    set_fixture_world([crate-pose(1.0, 1.0, 0.0)]),
-    fixture_world(World),
+test(a_move_of_an_unknown_body_moves_nothing, P == pose(1.0, 1.0, 0.0)) :-
+    fixture_world([crate-pose(1.0, 1.0, 0.0)], World),
     replace_world(World, G0),
-    move_bodies(G0, [move(crate, pose(3.0, 3.0, 0.0)), move(ufo, pose(0.0, 0.0, 0.0))], _).
-test(move_to_a_nan_pose, [error(domain_error(finite_number(pose(crate)), _)), cleanup(check_kept)]) :-
-    set_fixture_world([crate-pose(1.0, 1.0, 0.0)]),
-    fixture_world(World),
+    catch(move_bodies(G0, [move(crate, pose(3.0, 3.0, 0.0)), move(ufo, pose(0.0, 0.0, 0.0))], _),
+          error(existence_error(world_body, ufo), _), true),
+    world_body(crate, P, _, _, _).
+test(a_move_to_a_nan_pose_moves_nothing, P == pose(1.0, 1.0, 0.0)) :-
+    fixture_world([crate-pose(1.0, 1.0, 0.0)], World),
     replace_world(World, G0),
     Nan is nan,
-    move_bodies(G0, [move(crate, pose(Nan, 0.0, 0.0))], _).
+    catch(move_bodies(G0, [move(trolley, pose(1.0, 0.0, 0.0)), move(crate, pose(Nan, 0.0, 0.0))], _),
+          error(domain_error(finite_number(pose(crate)), _), _), true),
+    world_body(crate, P, _, _, _),
+    world_body(trolley, pose(2.0, 0.0, 0.0), _, _, _).
 test(not_a_move, error(type_error(move, crate))) :-
     fixture_world(World),
     replace_world(World, G0),
     move_bodies(G0, [crate], _).
+
+test(bodies_near_a_box_are_every_body_that_overlaps_it_in_the_worlds_order) :-
+    set_fixture_world([crate-pose(0.3, -0.2, 0.7), trolley-pose(1.1, 0.4, 2.0)]),
+    findall(N, world_body(N, _, _, _, _), Order),
+    set_random(seed(1)),
+    forall(between(1, 300, _),
+           ( random_box(Box),
+             overlapping(Box, Overlapping),
+             world_bodies_near(Box, [], Near),
+             subtract(Overlapping, Near, Missed),
+             assertion(Missed == []),
+             assertion(in_order(Near, Order)) )).
+test(a_moved_body_is_near_where_it_went_not_where_it_was, Near0-Near1 == []-[crate]) :-
+    fixture_world(World),
+    replace_world(World, G0),
+    move_bodies(G0, [move(crate, pose(3.0, -3.0, 0.3))], _),
+    world_bodies_near(box(0.0, 0.0, 0.0, 0.05, 0.05), [], Near0),
+    world_bodies_near(box(3.0, -3.0, 0.0, 0.05, 0.05), [], Near1).
+test(extra_bodies_join_in_the_worlds_order, Near == [gripper_robot, crate, pillar]) :-
+    set_fixture_world([]),
+    world_bodies_near(box(0.0, 0.0, 0.0, 0.05, 0.05), [pillar, gripper_robot], Near).
+test(a_box_of_too_many_cells_is_near_every_body, Near == All) :-
+    set_fixture_world([]),
+    findall(N, world_body(N, _, _, _, _), All),
+    world_bodies_near(box(50.0, 50.0, 0.0, 20.0, 20.0), [], Near).
+
+random_box(box(X, Y, Yaw, Hx, Hy)) :-
+    X is random_float*8 - 4, Y is random_float*8 - 4, Yaw is random_float*6.3 - 3.15,
+    Hx is 0.01 + random_float*1.5, Hy is 0.01 + random_float*1.5.
+
+overlapping(Box, Names) :-
+    findall(N, ( world_body(N, pose(X, Y, Yaw), size(Hx, Hy, _), _, _),
+                 boxes_overlap(Box, box(X, Y, Yaw, Hx, Hy)) ),
+            Names).
+
+%   in_order(+Sub, +Order): Sub is a subsequence of Order.
+in_order([], _).
+in_order([N|Ns], Order) :-
+    append(_, [N|Rest], Order),
+    !,
+    in_order(Ns, Rest).
 
 check_kept :-
     world_body(crate, pose(1.0, 1.0, 0.0), _, _, _).
