@@ -15,7 +15,6 @@
 :- use_module(ontology).
 :- use_module(world_state).
 :- use_module(geometry).
-:- use_module(library(ordsets)).
 
 /** <module> Manipulation reasoning of the ontological physics-based planner
 
@@ -239,9 +238,7 @@ element_regions(Obj, Element, Regions) :-
 
 region_occupied(Obj, Region) :-
     task_knowledge(Robot, _, _, _),
-    world_bodies_near(Region, [], Near),
-    member(Other, Near),
-    world_body(Other, pose(X, Y, Yaw), size(Hx, Hy, _), _, _),
+    world_body_near(Region, [], Other, pose(X, Y, Yaw), size(Hx, Hy, _), _, _),
     Other \== Obj,
     Other \== Robot,
     Box = box(X, Y, Yaw, Hx, Hy),
@@ -300,10 +297,10 @@ cell_centre(Low, High, R, Step, C) :-
 determine_goal_region(Obj) :-
     (   ( var(Obj) ; Obj == null ) -> true ; scene_object_check(Obj) ),
     goal_region(Cx, Cy, Radius),
-    world_bodies_near(box(Cx, Cy, 0.0, Radius, Radius), [], Near),
-    sort(Near, NearSet),
-    findall(O, ( scene_object(O),
-                 ord_memberchk(O, NearSet),
+    findall(O, world_body_near(box(Cx, Cy, 0.0, Radius, Radius), [], O, _, _, _, _), Near),
+    sort(Near, NearSet),                % the scene's objects in their order, the order of scene_object/1
+    findall(O, ( member(O, NearSet),
+                 individual_of(O, 'ObjectsType'),
                  \+ goal_object(O),
                  body_box(O, Box),
                  box_circle_overlap(Box, Cx, Cy, Radius) ),

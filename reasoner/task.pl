@@ -169,9 +169,7 @@ fixed_body_overlapping(Obj, Box, Body) :-
 
 other_body_overlapping(Obj, Box, Body, Anchored) :-
     task_knowledge(Robot, _, _, _),
-    world_bodies_near(Box, [], Near),
-    member(Body, Near),
-    world_body(Body, pose(X, Y, Yaw), size(Hx, Hy, _), _, Anchored),
+    world_body_near(Box, [], Body, pose(X, Y, Yaw), size(Hx, Hy, _), _, Anchored),
     Body \== Obj,
     Body \== Robot,
     boxes_overlap(Box, box(X, Y, Yaw, Hx, Hy)).
@@ -424,10 +422,8 @@ bodies_overlapping(S, Box, Except, Found) :-
     task_knowledge(Robot, _, _, _),
     S = s(Moved, _, _),
     findall(B, member(B-_, Moved), MovedBodies),   % near Box in S, perhaps not in the world
-    world_bodies_near(Box, MovedBodies, Near),
     findall(overlap(B, Anchored, BodyBox),
-            ( member(B, Near),
-              world_body(B, Pose0, size(Hx, Hy, _), _, Anchored),
+            ( world_body_near(Box, MovedBodies, B, Pose0, size(Hx, Hy, _), _, Anchored),
               B \== Robot, \+ memberchk(B, Except),
               moved_pose(S, B, Pose0, pose(X, Y, Yaw)),
               BodyBox = box(X, Y, Yaw, Hx, Hy),

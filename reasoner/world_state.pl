@@ -4,7 +4,7 @@
             move_bodies/3,              % +Generation0, +Moves, -Generation
             clear_world/0,
             world_body/5,               % ?Name, ?Pose, ?HalfExtents, ?Mass, ?Anchored
-            world_bodies_near/3,        % +Box, +Extra, -Names
+            world_body_near/7,          % +Box, +Extra, ?Name, ?Pose, ?HalfExtents, ?Mass, ?Anchored
             world_goal/2,               % -X, -Y
             world_physics/2,            % -Friction, -Gravity
             world_bounds/4              % -Xmin, -Ymin, -Xmax, -Ymax
@@ -32,15 +32,15 @@ or, with the bounds of the world the planner moves in,
 */
 
 :- dynamic body_fact/4, pose_fact/2, goal_fact/2, physics_fact/2, bounds_fact/4,
-           body_index/2, grid_member/3, body_cells/2, grid_everywhere/2.
+           gridded/0, body_index/2, grid_member/3, body_cells/2, grid_everywhere/2.
 
 % body_fact(Name, Size, Mass, Anchored), in the order the world named the bodies (the order of world_body/5's
 % answers), and pose_fact(Name, Pose): a world that only moves bodies replaces only the poses that changed.
 %
-% A grid of square cells indexes the bodies' footprints for world_bodies_near/3: grid_member(Key, Index, Name) for
-% every cell the bounding box of the body's footprint touches, body_cells(Name, Keys) for the cells of a body, and
-% body_index(Name, Index), its place in the world's order. A body wider than grid_most_cells/1 cells is
-% grid_everywhere(Index, Name) instead, among the bodies near any box.
+% In a world of more than grid_least_bodies/1 bodies, a grid of square cells indexes the bodies' footprints for
+% world_bodies_near/3: grid_member(Key, Index, Name) for every cell the bounding box of the body's footprint touches,
+% body_cells(Name, Keys) for the cells of a body, and body_index(Name, Index), its place in the world's order. A body
+% wider than grid_most_cells/1 cells is grid_everywhere(Index, Name) instead, among the bodies near any box.
 
 %!  replace_world(+World) is det.
 %
@@ -68,11 +68,14 @@ store_world(world(Bodies, goal(GX, GY), physics(Mu, G)), Bounds, Generation) :-
     (   same_bodies(Bodies)
     ->  forall(member(body(N, P, _, _, _), Bodies), replace_pose(N, P))
     ;   forget_bodies,
+        length(Bodies, Count),
+        grid_least_bodies(Least),
+        (   Count > Least -> assertz(gridded) ; true ),
         forall(nth1(I, Bodies, body(N, P, S, M, A)),
                ( assertz(body_fact(N, S, M, A)),
                  assertz(body_index(N, I)),
                  assertz(pose_fact(N, P)),
-                 index_body(N, I, P, S) ))
+                 (   gridded -> index_body(N, I, P, S) ; true ) ))
     ),
     replace_fact(goal_fact(GX, GY)),
     replace_fact(physics_fact(Mu, G)),
@@ -139,38 +142,43 @@ replace_pose(Name, Pose) :-
     ->  true
     ;   retractall(pose_fact(Name, _)),
         assertz(pose_fact(Name, Pose)),
-        body_fact(Name, Size, _, _),
-        body_index(Name, I),
-        reindex_body(Name, I, Pose, Size)
+        (   gridded
+        ->  body_fact(Name, Size, _, _),
+            body_index(Name, I),
+            reindex_body(Name, I, Pose, Size)
+        ;   true
+        )
     ).
 
 forget_bodies :-
     retractall(body_fact(_, _, _, _)),
     retractall(pose_fact(_, _)),
     retractall(body_index(_, _)),
+    retractall(gridded),
     retractall(grid_member(_, _, _)),
     retractall(body_cells(_, _)),
     retractall(grid_everywhere(_, _)).
 
-%!  world_bodies_near(+Box, +Extra, -Names) is det.
+%!  world_body_near(+Box, +Extra, ?Name, ?Pose, ?HalfExtents, ?Mass, ?Anchored) is nondet.
 %
-%   Names are the bodies of the current world that may overlap Box,
-%   box(X, Y, Yaw, Hx, Hy), and the bodies Extra names, in the world's order:
-%   every body whose footprint overlaps Box is among them, a few others may
-%   be (the caller tests the overlap). It looks in the grid of the bodies'
-%   footprints instead of at every body.
+%   A body of the current world (as world_body/5) that may overlap Box,
+%   box(X, Y, Yaw, Hx, Hy), or that Extra names, in the world's order: every
+%   body whose footprint overlaps Box is among the answers, a few others may
+%   be (the caller tests the overlap). In a world of more than
+%   grid_least_bodies/1 bodies it looks in the grid of the bodies' footprints
+%   instead of at every body.
 
-world_bodies_near(Box, Extra, Names) :-
-    (   box_keys(Box, Keys)
+world_body_near(Box, Extra, Name, Pose, Size, Mass, Anchored) :-
+    (   gridded, box_keys(Box, Keys)
     ->  findall(I-N, ( member(K, Keys), grid_member(K, I, N) ), Gridded),
         findall(I-N, grid_everywhere(I, N), Wide),
-        append(Gridded, Wide, Found)
-    ;   findall(I-N, body_index(N, I), Found)
-    ),
-    findall(I-N, ( member(N, Extra), body_index(N, I) ), Added),
-    append(Found, Added, All),
-    sort(All, Near),
-    pairs_values(Near, Names).
+        findall(I-N, ( member(N, Extra), body_index(N, I) ), Added),
+        append([Gridded, Wide, Added], All),
+        sort(All, Near),
+        member(_-Name, Near),
+        world_body(Name, Pose, Size, Mass, Anchored)
+    ;   world_body(Name, Pose, Size, Mass, Anchored)
+    ).
 
 index_body(Name, I, pose(X, Y, Yaw), size(Hx, Hy, _)) :-
     (   box_keys(box(X, Y, Yaw, Hx, Hy), Keys)
@@ -204,6 +212,11 @@ box_keys(box(X, Y, Yaw, Hx, Hy), Keys) :-
     (X1 - X0 + 1)*(Y1 - Y0 + 1) =< Most,
     findall(K, ( between(X0, X1, CX), between(Y0, Y1, CY), K is CX*1000003 + CY ), Keys).
 
+% A world of at most this many bodies is scanned: its grid would cost more than it saves (task_reasoning_benchmark).
+% grid_least_bodies_override/1 changes it (the plunit tests grid every world).
+:- dynamic grid_least_bodies_override/1.
+grid_least_bodies(Least) :-
+    (   grid_least_bodies_override(Least0) -> Least = Least0 ; Least = 32 ).
 grid_cell(0.5).                 % m, the side of a cell
 grid_most_cells(64).            % cells of a body or box, beyond which it is near everything
 

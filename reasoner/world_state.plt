@@ -69,29 +69,55 @@ test(not_a_move, error(type_error(move, crate))) :-
     move_bodies(G0, [crate], _).
 
 test(bodies_near_a_box_are_every_body_that_overlaps_it_in_the_worlds_order) :-
+    forall(member(Least, [0, 1000]),     % the fixture world gridded, then scanned
+           setup_call_cleanup(grid_worlds_of(Least, Saved),
+                              near_bodies_overlap_randomly,
+                              grid_as_before(Saved))).
+test(a_moved_body_is_near_where_it_went_not_where_it_was,
+     [Near0-Near1 == []-[crate], setup(grid_worlds_of(0, Saved)), cleanup(grid_as_before(Saved))]) :-
+    fixture_world(World),
+    replace_world(World, G0),
+    move_bodies(G0, [move(crate, pose(3.0, -3.0, 0.3))], _),
+    near(box(0.0, 0.0, 0.0, 0.05, 0.05), [], Near0),
+    near(box(3.0, -3.0, 0.0, 0.05, 0.05), [], Near1).
+test(extra_bodies_join_in_the_worlds_order,
+     [Near == [gripper_robot, crate, pillar], setup(grid_worlds_of(0, Saved)), cleanup(grid_as_before(Saved))]) :-
+    set_fixture_world([]),
+    near(box(0.0, 0.0, 0.0, 0.05, 0.05), [pillar, gripper_robot], Near).
+test(a_box_of_too_many_cells_is_near_every_body,
+     [Near == All, setup(grid_worlds_of(0, Saved)), cleanup(grid_as_before(Saved))]) :-
+    set_fixture_world([]),
+    findall(N, world_body(N, _, _, _, _), All),
+    near(box(50.0, 50.0, 0.0, 20.0, 20.0), [], Near).
+
+%   grid_worlds_of(+Least, -Saved): worlds of more than Least bodies are gridded from now on; Saved is how it was
+%   (test/run_plunit.pl grids every world in its second pass). A world is gridded or not when it is stored whole:
+%   both clear the world.
+grid_worlds_of(Least, Saved) :-
+    findall(L, world_state:grid_least_bodies_override(L), Saved),
+    retractall(world_state:grid_least_bodies_override(_)),
+    assertz(world_state:grid_least_bodies_override(Least)),
+    clear_world.
+grid_as_before(Saved) :-
+    retractall(world_state:grid_least_bodies_override(_)),
+    forall(member(L, Saved), assertz(world_state:grid_least_bodies_override(L))),
+    clear_world,
+    set_fixture_world([]).
+
+near(Box, Extra, Names) :-
+    findall(N, world_body_near(Box, Extra, N, _, _, _, _), Names).
+
+near_bodies_overlap_randomly :-
     set_fixture_world([crate-pose(0.3, -0.2, 0.7), trolley-pose(1.1, 0.4, 2.0)]),
     findall(N, world_body(N, _, _, _, _), Order),
     set_random(seed(1)),
     forall(between(1, 300, _),
            ( random_box(Box),
              overlapping(Box, Overlapping),
-             world_bodies_near(Box, [], Near),
+             near(Box, [], Near),
              subtract(Overlapping, Near, Missed),
              assertion(Missed == []),
              assertion(in_order(Near, Order)) )).
-test(a_moved_body_is_near_where_it_went_not_where_it_was, Near0-Near1 == []-[crate]) :-
-    fixture_world(World),
-    replace_world(World, G0),
-    move_bodies(G0, [move(crate, pose(3.0, -3.0, 0.3))], _),
-    world_bodies_near(box(0.0, 0.0, 0.0, 0.05, 0.05), [], Near0),
-    world_bodies_near(box(3.0, -3.0, 0.0, 0.05, 0.05), [], Near1).
-test(extra_bodies_join_in_the_worlds_order, Near == [gripper_robot, crate, pillar]) :-
-    set_fixture_world([]),
-    world_bodies_near(box(0.0, 0.0, 0.0, 0.05, 0.05), [pillar, gripper_robot], Near).
-test(a_box_of_too_many_cells_is_near_every_body, Near == All) :-
-    set_fixture_world([]),
-    findall(N, world_body(N, _, _, _, _), All),
-    world_bodies_near(box(50.0, 50.0, 0.0, 20.0, 20.0), [], Near).
 
 random_box(box(X, Y, Yaw, Hx, Hy)) :-
     X is random_float*8 - 4, Y is random_float*8 - 4, Yaw is random_float*6.3 - 3.15,

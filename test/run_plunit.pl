@@ -1,6 +1,8 @@
 %   Runs every plunit test of the reasoner (the .plt files in reasoner/) one
 %   by one and writes a JUnit XML report, so that catkin_test_results counts
-%   them.
+%   them. Every test runs twice: as the reasoner runs, then with every world
+%   gridded (world_state's grid of the bodies, which by default only worlds of
+%   many bodies get), so that the grid is checked to give the same answers.
 %
 %       swipl test/run_plunit.pl REPORT.xml   (exit 0 when all pass, 1 otherwise)
 :- use_module(library(plunit)).
@@ -18,7 +20,10 @@ main :-
     forall(member(T, Tests), load_module_of(T)),
     load_test_files([]),
     findall(Unit:Name, plunit:current_test(Unit, Name, _, _, _), Cases),
-    maplist(run_case, Cases, Results),
+    maplist(run_case(as_is), Cases, AsIs),
+    assertz(world_state:grid_least_bodies_override(0)),
+    maplist(run_case(gridded), Cases, Gridded),
+    append(AsIs, Gridded, Results),
     write_report(Report, Results),
     include(failed_case, Results, Failures),
     length(Results, N), length(Failures, F), P is N - F,
@@ -37,7 +42,14 @@ load_module_of(Plt) :-
     file_name_extension(Base, pl, Pl),
     use_module(Pl).
 
-run_case(Unit:Name, result(Unit, Name, Verdict, Seconds)) :-
+run_case(as_is, Unit:Name, result(Unit, Name, Verdict, Seconds)) :-
+    run_case(Unit:Name, Verdict, Seconds).
+run_case(gridded, Unit:Name, result(Class, Name, Verdict, Seconds)) :-
+    world_state:clear_world,            % the test's first world is stored whole, and so gridded
+    atom_concat(Unit, ' (every world gridded)', Class),
+    run_case(Unit:Name, Verdict, Seconds).
+
+run_case(Unit:Name, Verdict, Seconds) :-
     get_time(T0),
     (   catch(run_tests(Unit:Name), _, fail)
     ->  Verdict = passed
