@@ -108,6 +108,7 @@ PhysicsWorld::PhysicsWorld(const Scene& scene, const AbstractKnowledge& knowledg
   createWorld();
   offset_.assign(scene.bodies.size(), -1);
   floor_joints_.assign(scene.bodies.size(), nullptr);
+  slides_freely_.assign(scene.bodies.size(), 0);
   for (const auto& body : scene.bodies)
     footprints_.push_back(body.footprint());
   written_.resize(scene.bodies.size());
@@ -130,7 +131,10 @@ PhysicsWorld::PhysicsWorld(const Scene& scene, const AbstractKnowledge& knowledg
     else if (i == robot_)
       driveRobot(body, knowledge.task.max_push_force);
     else
+    {
+      slides_freely_[i] = 1;
       letSlideFreely(i, body);
+    }
   }
 }
 
@@ -305,20 +309,40 @@ void PhysicsWorld::settle()
       at_rest = std::abs(v[k]) <= kRestSpeed && std::abs(w[k]) <= kRestSpeed;
     if (!at_rest)
     {
-      dBodyEnable(b);
-      if (!dSpaceQuery(space_, geoms_[i]))
-        dSpaceAdd(space_, geoms_[i]);
+      wake(i);
       moving_.push_back(i);
       continue;
     }
-    dBodyDisable(b);  // ODE keeps its velocity as it is: readState gives back what writeState got
-    if (dSpaceQuery(space_, geoms_[i]))
-      dSpaceRemove(space_, geoms_[i]);
-    asleep_[i] = 1;
+    putToSleep(i);
     rest_box_[i] = reach(i, 0.0);
     sleeping_.push_back(i);
   }
   wakeNear();
+}
+
+void PhysicsWorld::putToSleep(size_t i)
+{
+  asleep_[i] = 1;
+  dBodyDisable(bodies_[i]);  // ODE keeps its velocity as it is: readState gives back what writeState got
+  if (dSpaceQuery(space_, geoms_[i]))
+    dSpaceRemove(space_, geoms_[i]);
+  // A planar joint holds no pose of its own: made again on waking, it is the joint it was. The body's joints are
+  // its floor joint alone here (contacts last one step), so the woken body lists them in the order it did.
+  if (slides_freely_[i] && floor_joints_[i])
+  {
+    dJointDestroy(floor_joints_[i]);
+    floor_joints_[i] = nullptr;
+  }
+}
+
+void PhysicsWorld::wake(size_t i)
+{
+  asleep_[i] = 0;
+  dBodyEnable(bodies_[i]);
+  if (!dSpaceQuery(space_, geoms_[i]))
+    dSpaceAdd(space_, geoms_[i]);
+  if (slides_freely_[i] && !floor_joints_[i])
+    letSlideFreely(i, bodies_[i]);
 }
 
 void PhysicsWorld::wakeNear()
@@ -338,9 +362,7 @@ void PhysicsWorld::wakeNear()
         continue;
       }
       const size_t woken = sleeping_[k];
-      asleep_[woken] = 0;
-      dBodyEnable(bodies_[woken]);
-      dSpaceAdd(space_, geoms_[woken]);
+      wake(woken);
       moving_.push_back(woken);
       sleeping_.erase(sleeping_.begin() + static_cast<long>(k));
     }
@@ -391,18 +413,19 @@ void PhysicsWorld::hold(std::optional<size_t> body)
     held_ = body;
     if (!held_)
       return;
-    dJointDisable(floor_joints_[*held_]);  // lifted: no floor friction, no slider
-    grip_ = dJointCreateFixed(world_, nullptr);
-    dJointAttach(grip_, bodies_[robot_], bodies_[*held_]);
-    if (asleep_[*held_])  // grasped where it rested: awake from now on
+    // grasped where it rested: awake from now on (writeState, which calls this before settle, may have left a body
+    // that slept unmarked, but without its planar joint)
+    const bool was_asleep = asleep_[*held_];
+    wake(*held_);
+    if (was_asleep)
     {
-      asleep_[*held_] = 0;
-      dBodyEnable(bodies_[*held_]);
-      dSpaceAdd(space_, geoms_[*held_]);
       if (const auto it = std::find(sleeping_.begin(), sleeping_.end(), *held_); it != sleeping_.end())
         sleeping_.erase(it);
       moving_.push_back(*held_);
     }
+    dJointDisable(floor_joints_[*held_]);  // lifted: no floor friction, no slider
+    grip_ = dJointCreateFixed(world_, nullptr);
+    dJointAttach(grip_, bodies_[robot_], bodies_[*held_]);
   }
   if (!held_)
     return;

@@ -136,6 +136,10 @@ private:
   void driveRobot(dBodyID body, double max_push_force);
   /** A free body: planar motors braked by the floor's friction. */
   void letSlideFreely(size_t i, dBodyID body);
+  /** Body i goes to sleep: ODE's world forgets a free body's planar joint (its step walks every joint). */
+  void putToSleep(size_t i);
+  /** Body i wakes: back in ODE's step and broad phase, a free body with its planar joint made again. */
+  void wake(size_t i);
   /** Attaches (or, with nullopt, lets go) the held body at the bodies' current poses. */
   void hold(std::optional<size_t> body);
   /** The world box (x_min, y_min, x_max, y_max) of dynamic body i's footprint now, grown by margin. */
@@ -163,7 +167,9 @@ private:
   /// bodies the held body touched in the state written (or when grasped): it leans on them, and touching them
   /// is not a new contact; any other contact the policy forbids is
   std::vector<size_t> resting_contacts_;
-  std::vector<dJointID> floor_joints_;  ///< per scene body: its slider or planar joint (nullptr when static)
+  /// per scene body: its slider or planar joint (nullptr when static, and for a free body asleep)
+  std::vector<dJointID> floor_joints_;
+  std::vector<char> slides_freely_;  ///< per scene body: a free body (its floor joint is letSlideFreely's)
   std::vector<dBodyID> bodies_;  ///< per scene body (nullptr when static)
   std::vector<dGeomID> geoms_;
   std::vector<std::pair<size_t, size_t>> near_pairs_;  ///< this step's candidate pairs (scene body indices)
