@@ -139,16 +139,20 @@ bool PrologEngine::tryCall(const std::string& module, const std::string& predica
     PL_discard_foreign_frame(frame);
     throw;
   }
+  std::vector<bool> unbound(static_cast<size_t>(arity));
+  for (int i = 0; i < arity; ++i)
+    unbound[static_cast<size_t>(i)] = PL_is_variable(args + i);
   qid_t query = PL_open_query(nullptr, PL_Q_CATCH_EXCEPTION | PL_Q_EXT_STATUS, lookup(module, predicate, arity), args);
   const int status = PL_next_solution(query);
   std::string error;
   if (status == PL_S_EXCEPTION)
     error = exceptionText(PL_exception(query));
   const bool succeeded = status == PL_S_TRUE || status == PL_S_LAST;
-  answer.clear();
+  answer.assign(static_cast<size_t>(arity), PrologValue());
   if (succeeded)
     for (int i = 0; i < arity; ++i)
-      answer.push_back(readValue(args + i));
+      if (unbound[static_cast<size_t>(i)])  // an input (the whole world, say) is not read back as text
+        answer[static_cast<size_t>(i)] = readValue(args + i);
   PL_cut_query(query);
   PL_discard_foreign_frame(frame);
   if (!error.empty())

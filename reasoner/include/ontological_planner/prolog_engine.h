@@ -55,8 +55,9 @@ public:
                 const std::function<void(term_t)>& build_args);
 
   /**
-   * \brief Calls Module:Predicate/arity once with arguments built by build_args: false when it fails, else true with
-   * the values of its arguments as the call left them; throws if it raises.
+   * \brief Calls Module:Predicate/arity once with arguments built by build_args: false when it fails, else true with,
+   * in answer, the values the call gave the arguments build_args left unbound (the others are empty); throws if it
+   * raises.
    */
   bool tryCall(const std::string& module, const std::string& predicate, int arity,
                const std::function<void(term_t)>& build_args, std::vector<PrologValue>& answer);
