@@ -7,10 +7,12 @@
 test(replace_and_read, P == pose(1.0, 1.0, 0.0)) :-
     set_fixture_world([crate-pose(1.0, 1.0, 0.0)]),
     world_body(crate, P, _, _, _).
-test(unknown_body_rejected_and_nothing_lost, [error(existence_error(scene_individual, ufo)), cleanup(check_kept)]) :-
+test(unknown_body_rejected_and_nothing_lost, P == pose(1.0, 1.0, 0.0)) :-
     set_fixture_world([crate-pose(1.0, 1.0, 0.0)]),
-    fixture_world(world(Bodies, G, Ph)),
-    replace_world(world([body(ufo, pose(0,0,0), size(1,1,1), 1, false)|Bodies], G, Ph)).
+    fixture_world([crate-pose(3.0, 3.0, 0.0)], world(Bodies, G, Ph)),
+    catch(replace_world(world([body(ufo, pose(0,0,0), size(1,1,1), 1, false)|Bodies], G, Ph)),
+          error(existence_error(scene_individual, ufo), _), true),
+    world_body(crate, P, _, _, _).
 test(missing_scene_object, error(existence_error(world_body, crate))) :-
     fixture_world(world(Bodies, G, Ph)),
     exclude([body(N,_,_,_,_)]>>(N == crate), Bodies, Rest),
@@ -38,12 +40,13 @@ test(move_bodies_moves_only_them_in_the_worlds_order, [Names, P] == [Names0, pos
     G1 > G0,
     findall(N, world_body(N, _, _, _, _), Names),
     world_body(crate, P, _, _, _).
-test(move_bodies_fails_on_a_world_changed_since, [fail, cleanup(check_kept)]) :-
+test(move_bodies_fails_on_a_world_changed_since, Moved-P == false-pose(1.0, 1.0, 0.0)) :-
     set_fixture_world([crate-pose(1.0, 1.0, 0.0)]),
     fixture_world(World),
     replace_world(World, G0),
     set_fixture_world([crate-pose(1.0, 1.0, 0.0)]),  % another client: a world of its own
-    move_bodies(G0, [move(crate, pose(3.0, 3.0, 0.0))], _).
+    (   move_bodies(G0, [move(crate, pose(3.0, 3.0, 0.0))], _) -> Moved = true ; Moved = false ),
+    world_body(crate, P, _, _, _).
 test(move_bodies_fails_after_clear_world, fail) :-
     fixture_world(World),
     replace_world(World, G0),
@@ -134,8 +137,5 @@ in_order([N|Ns], Order) :-
     append(_, [N|Rest], Order),
     !,
     in_order(Ns, Rest).
-
-check_kept :-
-    world_body(crate, pose(1.0, 1.0, 0.0), _, _, _).
 
 :- end_tests(world_state).
