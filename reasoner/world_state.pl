@@ -11,7 +11,6 @@
           ]).
 :- use_module(ontology).
 :- use_module(library(ordsets)).
-:- use_module(library(pairs)).
 
 /** <module> Instantiated world facts at time t
 
@@ -38,7 +37,7 @@ or, with the bounds of the world the planner moves in,
 % answers), and pose_fact(Name, Pose): a world that only moves bodies replaces only the poses that changed.
 %
 % In a world of more than grid_least_bodies/1 bodies, a grid of square cells indexes the bodies' footprints for
-% world_bodies_near/3: grid_member(Key, Index, Name) for every cell the bounding box of the body's footprint touches,
+% world_body_near/7: grid_member(Key, Index, Name) for every cell the bounding box of the body's footprint touches,
 % body_cells(Name, Keys) for the cells of a body, and body_index(Name, Index), its place in the world's order. A body
 % wider than grid_most_cells/1 cells is grid_everywhere(Index, Name) instead, among the bodies near any box.
 
@@ -73,9 +72,12 @@ store_world(world(Bodies, goal(GX, GY), physics(Mu, G)), Bounds, Generation) :-
         (   Count > Least -> assertz(gridded) ; true ),
         forall(nth1(I, Bodies, body(N, P, S, M, A)),
                ( assertz(body_fact(N, S, M, A)),
-                 assertz(body_index(N, I)),
                  assertz(pose_fact(N, P)),
-                 (   gridded -> index_body(N, I, P, S) ; true ) ))
+                 (   gridded
+                 ->  assertz(body_index(N, I)),
+                     index_body(N, I, P, S)
+                 ;   true
+                 ) ))
     ),
     replace_fact(goal_fact(GX, GY)),
     replace_fact(physics_fact(Mu, G)),
