@@ -70,6 +70,7 @@ add_library(op_core
   planner_node/core/src/ode_random.cpp
   planner_node/core/src/world_state_space.cpp
   planner_node/core/src/state_arena.cpp
+  planner_node/core/src/bump_arena.cpp
   planner_node/core/src/knowledge_propagator.cpp
   planner_node/core/src/expansion_pipeline.cpp
   planner_node/core/src/batch_est.cpp

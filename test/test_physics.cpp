@@ -1,6 +1,8 @@
 // gtest (ROS-free): the ODE world and the knowledge-aware propagation on the paper's scene.
 #include "core_fixture.h"
 
+#include "ontological_planner/bump_arena.h"
+
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -206,6 +208,46 @@ TEST(StateArena, StatesAreDistinctAlignedAndReusedOnceFreed)
   states[1]->as<StateType>()->values[0] = 1.0;
   for (auto* state : states)
     StateArena::free(state);
+}
+
+TEST(BumpArena, BlocksAreAlignedDistinctAndKeepTheirValuesAcrossChunks)
+{
+  ontological_planner::core::BumpArena arena;
+  std::vector<double*> blocks;
+  for (int i = 0; i < 400; ++i)  // 400 blocks of 1 to 4000 values: more than the first chunks
+  {
+    const size_t count = 1 + static_cast<size_t>(i * 37 % 4000);
+    auto* block = static_cast<double*>(arena.allocate(count * sizeof(double)));
+    ASSERT_EQ(reinterpret_cast<uintptr_t>(block) % ontological_planner::core::BumpArena::kAlignment, 0u);
+    for (size_t k = 0; k < count; ++k)
+      block[k] = i * 10000.0 + static_cast<double>(k);
+    blocks.push_back(block);
+  }
+  for (int i = 0; i < 400; ++i)  // no block wrote over another
+  {
+    const size_t count = 1 + static_cast<size_t>(i * 37 % 4000);
+    ASSERT_EQ(blocks[static_cast<size_t>(i)][0], i * 10000.0);
+    ASSERT_EQ(blocks[static_cast<size_t>(i)][count - 1], i * 10000.0 + static_cast<double>(count - 1));
+  }
+  EXPECT_GT(arena.mappedBytes(), size_t{256} << 10);
+  auto* large = static_cast<char*>(arena.allocate(size_t{20} << 20));  // beyond the largest chunk: one of its own
+  large[(size_t{20} << 20) - 1] = 1;
+  arena.clear();
+  EXPECT_EQ(arena.mappedBytes(), 0u);
+}
+
+TEST(BumpArena, RoomIsHandedOutOnlyAsFarAsKept)
+{
+  ontological_planner::core::BumpArena arena;
+  auto* room = static_cast<double*>(arena.room(100 * sizeof(double)));
+  room[0] = 1.0;
+  arena.keep(10 * sizeof(double));  // a propagation that stopped after 10 of its 100 values
+  auto* next = static_cast<double*>(arena.allocate(sizeof(double)));
+  EXPECT_EQ(next, room + 10) << "what was not kept is handed out again";
+  auto* dropped = static_cast<double*>(arena.room(50 * sizeof(double)));
+  arena.keep(0);
+  EXPECT_EQ(arena.room(8), dropped) << "a room kept with nothing is the next one";
+  EXPECT_EQ(room[0], 1.0);
 }
 
 TEST(StateArena, WorldStatesOfOneSpaceMayBeFreedByAnother)

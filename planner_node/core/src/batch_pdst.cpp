@@ -12,22 +12,23 @@
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <stdexcept>
 #include <utility>
 
 namespace ontological_planner::core
 {
 double BatchPDST::Segment::score() const { return priority / cell->volume; }
 
-void BatchPDST::SegmentHeap::place(size_t position, Segment* segment)
+void BatchPDST::SegmentHeap::place(size_t position, const Entry& entry)
 {
-  segments_[position] = segment;
-  segment->heap_position = position;
+  entries_[position] = entry;
+  entry.segment->heap_position = position;
 }
 
 void BatchPDST::SegmentHeap::insert(Segment* segment)
 {
-  segments_.push_back(segment);
-  segment->heap_position = segments_.size() - 1;
+  entries_.push_back({segment->score(), segment});
+  segment->heap_position = entries_.size() - 1;
   up(segment->heap_position);
 }
 
@@ -35,20 +36,21 @@ void BatchPDST::SegmentHeap::update(Segment* segment)
 {
   // as OMPL's BinaryHeap::update: up from the segment's position, then down from that same position
   const size_t position = segment->heap_position;
+  entries_[position].score = segment->score();
   up(position);
   down(position);
 }
 
 void BatchPDST::SegmentHeap::up(size_t position)
 {
-  Segment* moving = segments_[position];
+  const Entry moving = entries_[position];
   size_t child = position;
   while (child > 0)
   {
     const size_t parent = (child - 1) / 2;
-    if (!(moving->score() < segments_[parent]->score()))
+    if (!(moving.score < entries_[parent].score))
       break;
-    place(child, segments_[parent]);
+    place(child, entries_[parent]);
     child = parent;
   }
   if (child != position)
@@ -58,23 +60,23 @@ void BatchPDST::SegmentHeap::up(size_t position)
 void BatchPDST::SegmentHeap::down(size_t position)
 {
   // OMPL's BinaryHeap::percolateDown: the right child unless the left is strictly lower, a lone left child last
-  const size_t n = segments_.size();
-  Segment* moving = segments_[position];
+  const size_t n = entries_.size();
+  const Entry moving = entries_[position];
   size_t parent = position;
   size_t child = (position + 1) * 2;
   while (child < n)
   {
-    if (segments_[child - 1]->score() < segments_[child]->score())
+    if (entries_[child - 1].score < entries_[child].score)
       --child;
-    if (!(segments_[child]->score() < moving->score()))
+    if (!(entries_[child].score < moving.score))
       break;
-    place(parent, segments_[child]);
+    place(parent, entries_[child]);
     parent = child;
     child = (child + 1) * 2;
   }
-  if (child == n && segments_[child - 1]->score() < moving->score())
+  if (child == n && entries_[child - 1].score < moving.score)
   {
-    place(parent, segments_[child - 1]);
+    place(parent, entries_[child - 1]);
     parent = child - 1;
   }
   if (parent != position)
@@ -89,7 +91,7 @@ const BatchPDST::Segment* BatchPDST::SegmentHeap::topOnce(const std::vector<Halv
   const auto later = [](const Candidate& a, const Candidate& b) {
     return a.score != b.score ? a.score > b.score : a.depth != b.depth ? a.depth > b.depth : a.position < b.position;
   };
-  open_.assign(1, {segments_.front()->score(), 0, 0});
+  open_.assign(1, {entries_.front().score, 0, 0});
   const Segment* best = nullptr;
   double best_score = 0.0;
   while (!open_.empty())
@@ -99,7 +101,7 @@ const BatchPDST::Segment* BatchPDST::SegmentHeap::topOnce(const std::vector<Halv
     open_.pop_back();
     if (best && score >= best_score)
       break;
-    const Segment* segment = segments_[position];
+    const Segment* segment = entries_[position].segment;
     double priority = segment->priority;
     double volume = segment->cell->volume;
     for (const auto& h : halvings)
@@ -114,9 +116,9 @@ const BatchPDST::Segment* BatchPDST::SegmentHeap::topOnce(const std::vector<Halv
       best = segment;
       best_score = priority / volume;
     }
-    for (size_t child = 2 * position + 1; child <= 2 * position + 2 && child < segments_.size(); ++child)
+    for (size_t child = 2 * position + 1; child <= 2 * position + 2 && child < entries_.size(); ++child)
     {
-      open_.push_back({segments_[child]->score(), depth + 1, child});
+      open_.push_back({entries_[child].score, depth + 1, child});
       std::push_heap(open_.begin(), open_.end(), later);
     }
   }
@@ -165,6 +167,8 @@ BatchPDST::BatchPDST(const ompl::control::SpaceInformationPtr& si,
   , one_world_tree_(propagators_.size() > 1 && interchangeable_worlds && state_free_controls)
   , halves_at_draw_(propagators_.size() > 1 && !one_world_tree_)
 {
+  for (size_t w = 0; w < propagators_.size(); ++w)
+    world_memory_.push_back(std::make_unique<BumpArena>());
   specs_.approximateSolutions = true;
   declareParam<double>("goal_bias", this, &BatchPDST::setGoalBias, &BatchPDST::getGoalBias, "0.:.05:1.");
 }
@@ -199,7 +203,7 @@ void BatchPDST::clear()
 
 void BatchPDST::freeMemory()
 {
-  for (const auto& t : trajectories_)
+  for (const Trajectory* t : trajectories_)
   {
     if (t->end != t->start)
       si_->freeState(t->end);
@@ -211,25 +215,27 @@ void BatchPDST::freeMemory()
   kept_bytes_ = 0;
   keeping_states_ = true;
   heap_.clear();
-  segments_.clear();
   partition_.reset();
+  tree_memory_.clear();
+  for (auto& memory : world_memory_)
+    memory->clear();
 }
 
 BatchPDST::Trajectory* BatchPDST::addRoot(const ompl::base::State* state)
 {
-  auto root = std::make_unique<Trajectory>();
+  auto* root = tree_memory_.make<Trajectory>();
   root->start = si_->cloneState(state);
   root->end = root->start;
-  root->projections.resize(projection_->getDimension());
-  projection_->project(root->start, Eigen::Map<Eigen::VectorXd>(root->projections.data(),
-                                                                static_cast<Eigen::Index>(root->projections.size())));
-  segments_.push_back(std::make_unique<Segment>());
-  Segment* segment = segments_.back().get();
-  segment->trajectory = root.get();
+  const unsigned int dimensions = projection_->getDimension();
+  auto* projection = static_cast<double*>(tree_memory_.allocate(dimensions * sizeof(double)));
+  projection_->project(root->start, Eigen::Map<Eigen::VectorXd>(projection, dimensions));
+  root->projections = projection;
+  auto* segment = tree_memory_.make<Segment>();
+  segment->trajectory = root;
   partition_->add(segment);  // as OMPL's PDST: the root cell, without stabbing
   heap_.insert(segment);
-  trajectories_.push_back(std::move(root));
-  return trajectories_.back().get();
+  trajectories_.push_back(root);
+  return root;
 }
 
 void BatchPDST::updateHeap(Segment* segment)
@@ -244,7 +250,7 @@ void BatchPDST::addSegment(Segment* segment, Cell* cell)
 {
   const unsigned int dimensions = projection_->getDimension();
   const auto projection = [&](unsigned int step) {
-    return segment->trajectory->projections.data() + static_cast<size_t>(step) * dimensions;
+    return segment->trajectory->projections + static_cast<size_t>(step) * dimensions;
   };
   const unsigned int steps = segment->steps;
   if (steps <= 1)
@@ -262,8 +268,7 @@ void BatchPDST::addSegment(Segment* segment, Cell* cell)
     Cell* here = cell->stab(projection(first + i + 1));
     if (duration > 0 && here != previous)
     {
-      segments_.push_back(std::make_unique<Segment>());
-      Segment* piece = segments_.back().get();
+      auto* piece = tree_memory_.make<Segment>();
       piece->trajectory = segment->trajectory;
       piece->offset = segment->offset;
       piece->steps = duration;
@@ -285,10 +290,10 @@ void BatchPDST::stateAlong(const Trajectory& trajectory, unsigned int steps, omp
 {
   if (steps == trajectory.steps)
     si_->copyState(state, trajectory.end);
-  else if (steps > 0 && !trajectory.states.empty())
+  else if (steps > 0 && trajectory.states)
   {
     const size_t values = si_->getStateDimension();
-    std::copy_n(trajectory.states.data() + (steps - 1) * values, values, stateValues(state));
+    std::copy_n(trajectory.states + (steps - 1) * values, values, stateValues(state));
   }
   else
     world.propagate(trajectory.start, trajectory.control, static_cast<int>(steps), state);
@@ -436,20 +441,25 @@ void BatchPDST::propagate(Expansion& e, const ompl::control::SpaceInformation& w
 {
   if (state_free_controls_)
     stateAlong(*e.from, e.branch_step, e.branch, world);
+  // the projections and kept states go straight to the world's memory, where the motion keeps them once added
   const unsigned int dimensions = projection_->getDimension();
-  e.projections.resize(static_cast<size_t>(e.steps + 1) * dimensions);
-  const auto project = [&](const ompl::base::State* state, unsigned int step) {
-    projection_->project(state, Eigen::Map<Eigen::VectorXd>(e.projections.data() + static_cast<size_t>(step) * dimensions,
-                                                            dimensions));
-  };
-  project(e.branch, 0);
   const size_t values = si_->getStateDimension();
   const bool keeping = keeping_states_.load(std::memory_order_relaxed);
-  e.states.clear();
-  const auto keep = [&](const ompl::base::State* state) {
-    if (keeping)
-      e.states.insert(e.states.end(), stateValues(state), stateValues(state) + values);
+  const size_t projection_values = static_cast<size_t>(e.steps + 1) * dimensions;
+  BumpArena& memory = worldMemory(world);
+  auto* room = static_cast<double*>(
+      memory.room((projection_values + (keeping ? static_cast<size_t>(e.steps) * values : 0)) * sizeof(double)));
+  e.projections = room;
+  e.states = keeping ? room + projection_values : nullptr;
+  const auto project = [&](const ompl::base::State* state, unsigned int step) {
+    projection_->project(state,
+                         Eigen::Map<Eigen::VectorXd>(room + static_cast<size_t>(step) * dimensions, dimensions));
   };
+  const auto keep = [&](const ompl::base::State* state, unsigned int step) {
+    if (keeping)
+      std::copy_n(stateValues(state), values, e.states + static_cast<size_t>(step - 1) * values);
+  };
+  project(e.branch, 0);
   // OMPL's propagateWhileValid, a step at a time, keeping each state's projection
   e.valid_steps = 0;
   const auto& propagator = *world.getStatePropagator();
@@ -460,7 +470,7 @@ void BatchPDST::propagate(Expansion& e, const ompl::control::SpaceInformation& w
     if (world.isValid(e.end))
     {
       project(e.end, 1);
-      keep(e.end);
+      keep(e.end, 1);
       e.valid_steps = 1;
       for (unsigned int i = 1; i < e.steps && !e.cut_short.load(std::memory_order_relaxed); ++i)
       {
@@ -469,13 +479,22 @@ void BatchPDST::propagate(Expansion& e, const ompl::control::SpaceInformation& w
           break;
         std::swap(e.end, e.scratch);
         project(e.end, i + 1);
-        keep(e.end);
+        keep(e.end, i + 1);
         e.valid_steps = i + 1;
       }
     }
   }
   if (e.valid_steps == 0)
     si_->copyState(e.end, e.branch);
+  memory.keep((projection_values + (keeping ? static_cast<size_t>(e.valid_steps) * values : 0)) * sizeof(double));
+}
+
+BumpArena& BatchPDST::worldMemory(const ompl::control::SpaceInformation& world) const
+{
+  for (size_t w = 0; w < propagators_.size(); ++w)
+    if (propagators_[w].get() == &world)
+      return *world_memory_[w];
+  throw std::logic_error("BatchPDST: a propagation in a world that is not one of its propagators'");
 }
 
 bool BatchPDST::add(Expansion& e, ompl::base::Goal& goal, ompl::base::GoalSampleableRegion* goal_s,
@@ -494,30 +513,25 @@ bool BatchPDST::addMotion(Expansion& e, ompl::base::Goal& goal, Progress& progre
 {
   if (e.valid_steps < siC_->getMinControlDuration())
     return false;
-  auto trajectory = std::make_unique<Trajectory>();
-  trajectory->start = si_->cloneState(e.branch);
-  trajectory->end = si_->cloneState(e.end);
-  trajectory->control = siC_->cloneControl(e.control);
-  trajectory->steps = e.valid_steps;
-  // the slot's vectors move to the trajectory (under the order lock, no copy); its next propagation fills new ones
-  e.projections.resize(static_cast<size_t>(e.valid_steps + 1) * projection_->getDimension());
-  trajectory->projections.swap(e.projections);
-  const size_t kept = static_cast<size_t>(e.valid_steps) * si_->getStateDimension();
-  if (e.states.size() >= kept && kept_bytes_ + kept * sizeof(double) <= kKeptStatesBudget)
+  auto* added = tree_memory_.make<Trajectory>();
+  added->start = si_->cloneState(e.branch);
+  added->end = si_->cloneState(e.end);
+  added->control = siC_->cloneControl(e.control);
+  added->steps = e.valid_steps;
+  added->projections = e.projections;
+  const size_t kept_bytes = static_cast<size_t>(e.valid_steps) * si_->getStateDimension() * sizeof(double);
+  if (e.states && kept_bytes_ + kept_bytes <= kKeptStatesBudget)
   {
-    e.states.resize(kept);
-    trajectory->states.swap(e.states);
-    kept_bytes_ += kept * sizeof(double);
+    added->states = e.states;
+    kept_bytes_ += kept_bytes;
   }
-  else if (e.states.size() >= kept)
+  else if (e.states)
     keeping_states_.store(false, std::memory_order_relaxed);
-  trajectory->parent = e.from;
-  trajectory->branch_step = e.branch_step;
-  Trajectory* added = trajectory.get();
-  trajectories_.push_back(std::move(trajectory));
+  added->parent = e.from;
+  added->branch_step = e.branch_step;
+  trajectories_.push_back(added);
 
-  segments_.push_back(std::make_unique<Segment>());
-  Segment* segment = segments_.back().get();
+  auto* segment = tree_memory_.make<Segment>();
   segment->trajectory = added;
   segment->steps = added->steps;
   segment->priority = ++iteration_;
@@ -634,7 +648,7 @@ void BatchPDST::getPlannerData(ompl::base::PlannerData& data) const
   if (last_goal_)
     data.addGoalVertex(ompl::base::PlannerDataVertex(last_goal_->end));
   // the vertices of OMPL's PDST: each motion's start and end; its edges but the root's zero-step ones
-  for (const auto& t : trajectories_)
+  for (const Trajectory* t : trajectories_)
   {
     if (!t->parent)
     {

@@ -1,6 +1,7 @@
 #ifndef ONTOLOGICAL_PLANNER_BATCH_PDST_H
 #define ONTOLOGICAL_PLANNER_BATCH_PDST_H
 
+#include "ontological_planner/bump_arena.h"
 #include "ontological_planner/control_tree.h"
 
 #include <ompl/base/Planner.h>
@@ -81,8 +82,8 @@ private:
     ompl::base::State* end{nullptr};  ///< the start itself for a root
     ompl::control::Control* control{nullptr};  ///< none for a root
     unsigned int steps{0};
-    std::vector<double> projections;
-    std::vector<double> states;  ///< empty, or the values of the states after steps 1 to steps
+    const double* projections{nullptr};  ///< steps + 1 projections, in the planner's tree memory
+    const double* states{nullptr};       ///< none, or the values of the states after steps 1 to steps
     const Trajectory* parent{nullptr};
     unsigned int branch_step{0};  ///< start is the state branch_step steps along parent
   };
@@ -106,17 +107,19 @@ private:
   };
 
   /** The segments by score, the lowest on top: a binary heap that moves its segments as OMPL's BinaryHeap does, so
-   * that segments of equal score come on top in the order of OMPL's PDST. */
+   * that segments of equal score come on top in the order of OMPL's PDST. It keeps each segment's score next to it
+   * (a percolation reads scores only), taken when the segment is inserted or updated: every change of a segment's
+   * priority or cell is followed by its update. */
   class SegmentHeap
   {
   public:
     void insert(Segment* segment);
     /** After segment's score changed. */
     void update(Segment* segment);
-    Segment* top() const { return segments_.front(); }
-    bool empty() const { return segments_.empty(); }
-    size_t size() const { return segments_.size(); }
-    void clear() { segments_.clear(); }
+    Segment* top() const { return entries_.front().segment; }
+    bool empty() const { return entries_.empty(); }
+    size_t size() const { return entries_.size(); }
+    void clear() { entries_.clear(); }
     /** What the additions in flight do before the next selection: halve a segment's cell, the segment selected
      * (its priority doubled; none: it is already). */
     struct Halving
@@ -128,11 +131,17 @@ private:
     const Segment* topOnce(const std::vector<Halving>& halvings) const;
 
   private:
+    struct Entry
+    {
+      double score;
+      Segment* segment;
+    };
+
     void up(size_t position);
     void down(size_t position);
-    void place(size_t position, Segment* segment);
+    void place(size_t position, const Entry& entry);
 
-    std::vector<Segment*> segments_;
+    std::vector<Entry> entries_;
     /** A position topOnce looks at. */
     struct Candidate
     {
@@ -195,8 +204,9 @@ private:
     unsigned int valid_steps{0};  ///< steps propagated before the first invalid state
     ompl::base::State* end{nullptr};
     ompl::base::State* scratch{nullptr};
-    std::vector<double> projections;  ///< of the states from the branch (index 0) to the end
-    std::vector<double> states;       ///< the values of the states after each step, while the budget lasts
+    /// the projections of the states from the branch (index 0) to the end, in the propagating world's memory
+    double* projections{nullptr};
+    double* states{nullptr};  ///< none, or the values of the states after each step (while the budget lasts)
   };
 
   using Progress = control_tree::Progress<const Trajectory>;
@@ -226,6 +236,8 @@ private:
   /** Reaches e's branch state in world (where the draw did not) and propagates e's control while valid, keeping the
    * projection of each state. */
   void propagate(Expansion& e, const ompl::control::SpaceInformation& world) const;
+  /** The memory of world's propagations. \throws std::logic_error for a world that is not a propagator. */
+  BumpArena& worldMemory(const ompl::control::SpaceInformation& world) const;
   /** The state steps along trajectory, into state. */
   void stateAlong(const Trajectory& trajectory, unsigned int steps, ompl::base::State* state,
                   const ompl::control::SpaceInformation& world) const;
@@ -252,8 +264,10 @@ private:
   ompl::base::ProjectionEvaluatorPtr projection_;
   ompl::base::StateSamplerPtr sampler_;
   ompl::control::ControlSamplerPtr control_sampler_;
-  std::vector<std::unique_ptr<Trajectory>> trajectories_;
-  std::vector<std::unique_ptr<Segment>> segments_;
+  BumpArena tree_memory_;  ///< the trajectories and segments (under the order lock)
+  /// per propagator, written by the thread propagating in it only: the projections and kept states of its motions
+  std::vector<std::unique_ptr<BumpArena>> world_memory_;
+  std::vector<Trajectory*> trajectories_;
   std::unique_ptr<Cell> partition_;
   SegmentHeap heap_;
   RandomStream random_;  ///< the draws' random numbers, in the order of the draws

@@ -1,11 +1,12 @@
 #ifndef ONTOLOGICAL_PLANNER_STATE_ARENA_H
 #define ONTOLOGICAL_PLANNER_STATE_ARENA_H
 
+#include "ontological_planner/bump_arena.h"
+
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include <cstddef>
 #include <mutex>
-#include <utility>
 #include <vector>
 
 namespace ontological_planner::core
@@ -16,7 +17,7 @@ namespace ontological_planner::core
  *
  * A state of a world with many bodies spans pages (13 doubles a body: 6.8 kB with 64 bodies), and a planner touches
  * fresh ones as its tree grows. On a virtual machine a page fault costs about 10 us, while mapping a chunk with its
- * pages present costs under 1 us a page: the planner pays the second. Chunks double in size (64 kB to 8 MB).
+ * pages present costs under 1 us a page: the planner pays the second (the chunks of a BumpArena).
  *
  * Each block records its arena, so a state may be freed by another space than the one that allocated it (racing and
  * batch planners propagate with spaces of their own). The arena lives until the space has released it and the last
@@ -48,16 +49,12 @@ private:
   ~StateArena();
 
   void giveBack(char* block);
-  void mapChunk();
   bool finished() const { return released_ && live_ == 0; }
 
   const size_t block_bytes_;
-  size_t next_chunk_bytes_;
   mutable std::mutex mutex_;
   std::vector<char*> free_;
-  std::vector<std::pair<void*, size_t>> chunks_;
-  char* next_ = nullptr;  ///< the unused rest of the last chunk
-  char* end_ = nullptr;
+  BumpArena chunks_;  ///< where blocks never handed out before are carved from
   size_t live_ = 0;
   bool released_ = false;
 };
