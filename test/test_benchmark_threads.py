@@ -4,6 +4,7 @@ threads; its report compares each seed's faster and slower core with two threads
 figures are known). Writes a JUnit report to the path given as first argument."""
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -48,15 +49,39 @@ class BenchmarkThreads(unittest.TestCase):
                             guided + (1, 0.04, True), row + (4, 0.01, True)])  # seed 4: no 1-thread runs
         result = self.report()
         self.assertEqual(result.returncode, 0, result.stderr)
-        self.assertIn("| chain_2 | RRT | baseline | 3 | 0.300 (0.200 / 0.400) | 0.120 | 2.50x (1.67x / 3.33x) (met) | "
-                      "20 / 20 |", result.stdout)
+        # the interval of a row's speed-up: from its seeds drawn again; one seed's is its speed-up alone
+        baseline = re.search(r"\| chain_2 \| RRT \| baseline \| 3 \| 0\.300 \(0\.200 / 0\.400\) \| 0\.120 \| "
+                             r"2\.50x \(1\.67x / 3\.33x\) \(met\) \| ([0-9.]+)x-([0-9.]+)x \| 20 / 20 \|", result.stdout)
+        self.assertIsNotNone(baseline, result.stdout)
+        low, high = float(baseline.group(1)), float(baseline.group(2))
+        self.assertLessEqual(low, 2.5)
+        self.assertGreaterEqual(high, 2.5)
+        self.assertLess(low, high, "three seeds of different speed-ups (2.5, 2.5, 25.75) give an interval")
         self.assertIn("| chain_2 | RRT | knowledge | 1 | 0.055 (0.050 / 0.060) | 0.040 | 1.38x (1.25x / 1.50x) | "
-                      "10 / 10 |", result.stdout)
+                      "1.38x-1.38x | 10 / 10 |", result.stdout)
         self.assertIn("exceeds 0.1 s: 1; 2 threads at least 1.7x faster on 1 of them (against each seed's mean of "
                       "the cores; against its faster core on 0, its slower on 1)", result.stdout)
         # the slower over the faster core per seed: 1.5, 2, 33 -> median 2
         self.assertIn("took 2.00 times as long as its faster", result.stdout)
         self.assertIn("two threads can be at most 1.50x as fast", result.stdout)
+
+    def test_a_short_row_within_its_interval_is_counted_as_such(self):
+        # weak_push EST baseline: seeds 1-3 at 1.5x, seed 4 at 3x; weak_push PDST baseline: every seed at 1.5x
+        noisy = ("weak_push", "EST", "baseline")
+        steady = ("weak_push", "PDST", "baseline")
+        one = [noisy + (s, 0.3, True) for s in range(1, 5)] + [steady + (s, 0.3, True) for s in range(1, 5)]
+        self.journal("T1_cpu0", one)
+        self.journal("T1_cpu1", one)
+        self.journal("T2", [noisy + (s, 0.2, True) for s in range(1, 4)] + [noisy + (4, 0.1, True)] +
+                     [steady + (s, 0.2, True) for s in range(1, 5)])
+        result = self.report("--seeds", "4")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertIn("| weak_push | PDST | baseline | 4 | 0.300 (0.300 / 0.300) | 0.200 | 1.50x (1.50x / 1.50x) "
+                      "(short) | 1.50x-1.50x |", result.stdout)
+        self.assertRegex(result.stdout, r"\| weak_push \| EST \| baseline \| 4 \| [^|]+ \| 0\.200 \| 1\.50x "
+                                        r"\(1\.50x / 1\.50x\) \(short\) \| 1\.50x-(1\.[7-9]\d|2\.\d\d|3\.00)x \|")
+        self.assertIn("on 0 of them (against each seed's mean of the cores; against its faster core on 0, its "
+                      "slower on 0); of the 2 short, 1 hold 1.7x within their 90 % interval.", result.stdout)
 
     def test_report_without_journals_names_the_folder(self):
         result = self.report()
