@@ -5,6 +5,7 @@
 #include "ontological_planner/world_state_space.h"
 
 #include <ompl/base/PlannerData.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/control/PlannerData.h>
 #include <ompl/tools/config/SelfConfig.h>
 #include <ompl/util/Exception.h>
@@ -320,35 +321,24 @@ void BatchPDST::select(Expansion& e)
   e.selected = selected;
 }
 
-BatchPDST::Branch BatchPDST::drawAlong(const Segment& segment, ompl::base::GoalSampleableRegion* goal,
-                                       bool& goal_target, RandomStream& random) const
+BatchPDST::Branch BatchPDST::drawAlong(const Segment& segment, bool goal_sampleable, RandomStream& random) const
 {
-  // OMPL's uniformInt and the goal bias's number: one uniform number each
+  // OMPL's uniformInt, and the number of the goal bias by which OMPL's PDST picks its target: one uniform number each
   unsigned int along = segment.steps;
   if (segment.steps > 1)
   {
     along = static_cast<unsigned int>(random.rng.uniformInt(1, static_cast<int>(segment.steps)));
     ++random.count;
   }
-  goal_target = false;
-  if (goal)
+  if (goal_sampleable)
   {
-    goal_target = random.rng.uniform01() < goal_bias_ && goal->canSample();
+    random.rng.uniform01();
     ++random.count;
   }
   return {segment.trajectory, segment.offset + along};
 }
 
-void BatchPDST::sampleTarget(Expansion& e, ompl::base::GoalSampleableRegion* goal)
-{
-  if (e.goal_target)
-    goal->sampleGoal(e.target);
-  else
-    sampler_->sampleUniform(e.target);
-}
-
-void BatchPDST::draw(Expansion& e, ompl::base::GoalSampleableRegion* goal,
-                     const ompl::control::SpaceInformation& world)
+void BatchPDST::draw(Expansion& e, bool goal_sampleable, const ompl::control::SpaceInformation& world)
 {
   e.propagate_again = false;
   e.cut_short.store(false, std::memory_order_relaxed);
@@ -362,17 +352,16 @@ void BatchPDST::draw(Expansion& e, ompl::base::GoalSampleableRegion* goal,
                                       : SegmentHeap::Halving{f->predicted->cell, f->predicted});
     e.predicted = heap_.topOnce(halvings_);
     e.selected = nullptr;
-    static_cast<Branch&>(e) = drawAlong(*e.predicted, goal, e.goal_target, random_);
+    static_cast<Branch&>(e) = drawAlong(*e.predicted, goal_sampleable, random_);
     e.count_after = random_.count;
     in_flight_.push_back(&e);
     if (in_flight_.size() == 1)
-      selectInOrder(e, goal);
+      selectInOrder(e, goal_sampleable);
   }
   else
   {
     select(e);
-    static_cast<Branch&>(e) = drawAlong(*e.selected, goal, e.goal_target, random_);
-    sampleTarget(e, goal);
+    static_cast<Branch&>(e) = drawAlong(*e.selected, goal_sampleable, random_);
   }
   if (!state_free_controls_)
     stateAlong(*e.from, e.branch_step, e.branch, world);
@@ -391,13 +380,10 @@ void BatchPDST::redraw(Expansion& e, const Branch& branch)
   e.cut_short.store(true, std::memory_order_relaxed);
 }
 
-void BatchPDST::selectInOrder(Expansion& e, ompl::base::GoalSampleableRegion* goal)
+void BatchPDST::selectInOrder(Expansion& e, bool goal_sampleable)
 {
   select(e);
-  bool goal_target = false;
-  const Branch in_order = drawAlong(*e.selected, goal, goal_target, *in_order_);
-  e.goal_target = goal_target;
-  sampleTarget(e, goal);
+  const Branch in_order = drawAlong(*e.selected, goal_sampleable, *in_order_);
   const bool as_drawn = e.selected == e.predicted && in_order_->count == e.count_after;
   redraw(e, in_order);
   if (as_drawn)
@@ -410,8 +396,7 @@ void BatchPDST::selectInOrder(Expansion& e, ompl::base::GoalSampleableRegion* go
   {
     Expansion& f = *in_flight_[i];
     f.predicted = heap_.topOnce(halvings_);
-    bool goal_target_f = false;
-    redraw(f, drawAlong(*f.predicted, goal, goal_target_f, ahead));
+    redraw(f, drawAlong(*f.predicted, goal_sampleable, ahead));
     f.count_after = ahead.count;
     halvings_.push_back({f.predicted->cell, f.predicted});
   }
@@ -497,15 +482,14 @@ BumpArena& BatchPDST::worldMemory(const ompl::control::SpaceInformation& world) 
   throw std::logic_error("BatchPDST: a propagation in a world that is not one of its propagators'");
 }
 
-bool BatchPDST::add(Expansion& e, ompl::base::Goal& goal, ompl::base::GoalSampleableRegion* goal_s,
-                    Progress& progress)
+bool BatchPDST::add(Expansion& e, ompl::base::Goal& goal, bool goal_sampleable, Progress& progress)
 {
   if (!one_world_tree_)
     return addMotion(e, goal, progress);
   in_flight_.pop_front();
   const bool reached = addMotion(e, goal, progress);
   if (!reached && !in_flight_.empty() && !in_flight_.front()->selected)
-    selectInOrder(*in_flight_.front(), goal_s);
+    selectInOrder(*in_flight_.front(), goal_sampleable);
   return reached;
 }
 
@@ -572,8 +556,8 @@ ompl::base::PlannerStatus BatchPDST::solve(const ompl::base::PlannerTerminationC
   checkValidity();
   partition_->bounds = projection_->getBounds();
   ompl::base::Goal* goal = pdef_->getGoal().get();
-  auto* goal_s = dynamic_cast<ompl::base::GoalSampleableRegion*>(goal);
-  if (!sampler_)
+  const bool goal_sampleable = dynamic_cast<ompl::base::GoalSampleableRegion*>(goal) != nullptr;
+  if (!sampler_)  // as OMPL's PDST, whose targets it samples: the seed it takes comes before the control sampler's
     sampler_ = si_->allocStateSampler();
   if (!control_sampler_)
     control_sampler_ = siC_->allocControlSampler();
@@ -595,7 +579,6 @@ ompl::base::PlannerStatus BatchPDST::solve(const ompl::base::PlannerTerminationC
   for (auto& e : slots)
   {
     e.branch = si_->allocState();
-    e.target = si_->allocState();
     e.control = siC_->allocControl();
     e.end = si_->allocState();
     e.scratch = si_->allocState();
@@ -608,9 +591,9 @@ ompl::base::PlannerStatus BatchPDST::solve(const ompl::base::PlannerTerminationC
     steps.window = [&] { return kOneWorldTreeInFlightPerWorld * pipeline.worlds(); };
   else
     steps.window = [&] { return pipeline.window(trajectories_.size()); };
-  steps.draw = [&](size_t i, const ompl::control::SpaceInformation& world) { draw(slots[i], goal_s, world); };
+  steps.draw = [&](size_t i, const ompl::control::SpaceInformation& world) { draw(slots[i], goal_sampleable, world); };
   steps.propagate = [&](size_t i, const ompl::control::SpaceInformation& world) { propagate(slots[i], world); };
-  steps.add = [&](size_t i) { return add(slots[i], *goal, goal_s, progress); };
+  steps.add = [&](size_t i) { return add(slots[i], *goal, goal_sampleable, progress); };
   if (one_world_tree_)
   {
     steps.revise = [&](size_t i) { return takeRedrawn(slots[i]); };
@@ -624,7 +607,6 @@ ompl::base::PlannerStatus BatchPDST::solve(const ompl::base::PlannerTerminationC
   for (auto& e : slots)
   {
     si_->freeState(e.branch);
-    si_->freeState(e.target);
     siC_->freeControl(e.control);
     si_->freeState(e.end);
     si_->freeState(e.scratch);

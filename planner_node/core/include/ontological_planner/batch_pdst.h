@@ -6,7 +6,6 @@
 
 #include <ompl/base/Planner.h>
 #include <ompl/base/ProjectionEvaluator.h>
-#include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/control/ControlSampler.h>
 #include <ompl/control/PathControl.h>
 #include <ompl/control/SpaceInformation.h>
@@ -26,8 +25,9 @@ namespace ontological_planner::core
  * grows them, whose motions remember where they went so that they are propagated once.
  *
  * Each iteration takes the motion segment of the lowest score (its priority over its cell's volume), doubles its
- * priority, picks a state along it, samples a control from there (and a target, with the goal bias the goal's, which a
- * single control sample does not use), propagates while valid, splits the new motion where it crosses cells of the
+ * priority, picks a state along it, samples a control from there (OMPL's PDST samples a target too, with the goal
+ * bias the goal's, which a single control sample does not use: here only the goal bias's number is drawn, so that
+ * the planner's random numbers stay in OMPL's order), propagates while valid, splits the new motion where it crosses cells of the
  * binary space partition of the projection, and halves the selected segment's cell, splitting the segments in it
  * again. OMPL's PDST propagates each motion again, a step at a time, every time it splits it (most of its time); here
  * a propagation keeps the projection of each state it passes, so splits are found without propagating, and a state
@@ -197,8 +197,6 @@ private:
     bool propagate_again{false};
     std::atomic<bool> cut_short{false};  ///< the propagation in flight is of a branch drawn again
     ompl::base::State* branch{nullptr};  ///< the state it starts from (drawn where controls depend on it)
-    bool goal_target{false};             ///< the target is the goal's
-    ompl::base::State* target{nullptr};
     ompl::control::Control* control{nullptr};
     unsigned int steps{0};
     unsigned int valid_steps{0};  ///< steps propagated before the first invalid state
@@ -214,20 +212,17 @@ private:
   /** Draws e: the segment of the lowest score (its priority doubled; with expansions in flight in one world's tree:
    * the segment predicted on top once they are added), the state along it, the control and duration, where they
    * depend on the state reaching the state along it in world, the drawing thread's. */
-  void draw(Expansion& e, ompl::base::GoalSampleableRegion* goal, const ompl::control::SpaceInformation& world);
+  void draw(Expansion& e, bool goal_sampleable, const ompl::control::SpaceInformation& world);
   /** Selects the segment on top for e: its priority doubled. */
   void select(Expansion& e);
-  /** The planner's random numbers of a draw from segment, from random: the state along it, and with the goal bias
-   * whether the target is the goal's (into goal_target). */
-  Branch drawAlong(const Segment& segment, ompl::base::GoalSampleableRegion* goal, bool& goal_target,
-                   RandomStream& random) const;
-  /** e's target, from the goal or uniform. */
-  void sampleTarget(Expansion& e, ompl::base::GoalSampleableRegion* goal);
+  /** The planner's random numbers of a draw from segment, from random: the state along it, and where the goal can be
+   * sampled the goal bias's. */
+  Branch drawAlong(const Segment& segment, bool goal_sampleable, RandomStream& random) const;
   /** One world's tree, once the expansions before e are added: selects the segment on top and draws from it with
    * the random numbers in one world's order; where that gives another branch than e's draw, e is drawn again (its
    * propagation cut short), and where the selection or the count of random numbers is not the draw's, the draws in
-   * flight after it are predicted again. Then the target. */
-  void selectInOrder(Expansion& e, ompl::base::GoalSampleableRegion* goal);
+   * flight after it are predicted again. */
+  void selectInOrder(Expansion& e, bool goal_sampleable);
   /** e to start from branch: where e was drawn from another, e is to be propagated again (its propagation in
    * flight cut short). */
   void redraw(Expansion& e, const Branch& branch);
@@ -245,7 +240,7 @@ private:
   void sampleControl(Expansion& e);
   /** Adds e's motion if it lasted the shortest duration, then subdivides the selected segment's cell; true when the
    * motion satisfies the goal (nothing is subdivided then). Then selects for the expansion in flight after e. */
-  bool add(Expansion& e, ompl::base::Goal& goal, ompl::base::GoalSampleableRegion* goal_s, Progress& progress);
+  bool add(Expansion& e, ompl::base::Goal& goal, bool goal_sampleable, Progress& progress);
   /** add()'s motion and subdivision. */
   bool addMotion(Expansion& e, ompl::base::Goal& goal, Progress& progress);
   /** Puts segment into the leaves under cell, split where its states cross from one leaf into another. */
@@ -262,7 +257,7 @@ private:
   bool interchangeable_worlds_;
   bool state_free_controls_;
   ompl::base::ProjectionEvaluatorPtr projection_;
-  ompl::base::StateSamplerPtr sampler_;
+  ompl::base::StateSamplerPtr sampler_;  ///< allocated as OMPL's PDST allocates it (its seed), never drawn from
   ompl::control::ControlSamplerPtr control_sampler_;
   BumpArena tree_memory_;  ///< the trajectories and segments (under the order lock)
   /// per propagator, written by the thread propagating in it only: the projections and kept states of its motions
