@@ -38,17 +38,14 @@ ompl::base::PlannerStatus BatchEST::solve(const ompl::base::PlannerTerminationCo
   return solveInPipeline(ptc);
 }
 
-void BatchEST::draw(Expansion& e, ompl::base::State* target, ompl::base::GoalSampleableRegion* goal)
+void BatchEST::draw(Expansion& e, const ompl::base::GoalSampleableRegion* goal)
 {
-  e.pending_in = nullptr;
   e.existing = selectMotion();
-  if (goal && rng_.uniform01() < goalBias_ && goal->canSample())
-    goal->sampleGoal(target);
-  else if (!sampler_->sampleNear(target, e.existing->state, maxDistance_))
-  {
-    e.existing = nullptr;  // no valid state near it: this iteration expands nothing
-    return;
-  }
+  // OMPL's EST samples its target here, the goal's sample with the goal bias, else a valid state near the motion;
+  // a single control sample does not use it, and a state near a tree state is valid in the world state space (its
+  // sampler clears the forbidden-contact flag and stays within the bounds), so the draw only takes the bias's number
+  if (goal)
+    rng_.uniform01();
   control_sampler_->sampleNext(e.control, e.existing->control, e.existing->state);
   e.steps = control_sampler_->sampleStepCount(siC_->getMinControlDuration(), siC_->getMaxControlDuration());
   // the draws that follow before it is added weigh its cell as if it held the motion it will add (near it)
@@ -73,13 +70,10 @@ void BatchEST::reweigh(GridCell* cell)
 
 bool BatchEST::add(const Expansion& e, ompl::base::Goal& goal, Progress& progress)
 {
-  if (e.pending_in)
-  {
-    if (--pending_[e.pending_in] == 0)
-      pending_.erase(e.pending_in);
-    reweigh(e.pending_in);
-  }
-  if (!e.existing || e.valid_steps < siC_->getMinControlDuration())
+  if (--pending_[e.pending_in] == 0)
+    pending_.erase(e.pending_in);
+  reweigh(e.pending_in);
+  if (e.valid_steps < siC_->getMinControlDuration())
     return false;
   auto* motion = new Motion(siC_);
   si_->copyState(motion->state, e.end);
@@ -109,7 +103,7 @@ ompl::base::PlannerStatus BatchEST::solveInPipeline(const ompl::base::PlannerTer
   if (tree_.grid.size() == 0)
     return control_tree::invalidStart(*this);
   if (!sampler_)
-    sampler_ = si_->allocValidStateSampler();
+    sampler_ = si_->allocValidStateSampler();  // unused, allocated as OMPL's EST does for the seeds of the RNGs after it
   if (!control_sampler_)
     control_sampler_ = siC_->allocControlSampler();
 
@@ -120,15 +114,13 @@ ompl::base::PlannerStatus BatchEST::solveInPipeline(const ompl::base::PlannerTer
     e.control = siC_->allocControl();
     e.end = si_->allocState();
   }
-  ompl::base::State* target = si_->allocState();
   Progress progress;
   ExpansionPipeline::Steps steps;
   steps.window = [&] { return pipeline.window(tree_.size); };
-  steps.draw = [&](size_t i, const ompl::control::SpaceInformation&) { draw(slots[i], target, goal_s); };
+  steps.draw = [&](size_t i, const ompl::control::SpaceInformation&) { draw(slots[i], goal_s); };
   steps.propagate = [&](size_t i, const ompl::control::SpaceInformation& world) {
     Expansion& e = slots[i];
-    if (e.existing)
-      e.valid_steps = world.propagateWhileValid(e.existing->state, e.control, static_cast<int>(e.steps), e.end);
+    e.valid_steps = world.propagateWhileValid(e.existing->state, e.control, static_cast<int>(e.steps), e.end);
   };
   steps.add = [&](size_t i) { return add(slots[i], *goal, progress); };
   pipeline.run(steps, ptc);
@@ -143,7 +135,6 @@ ompl::base::PlannerStatus BatchEST::solveInPipeline(const ompl::base::PlannerTer
     siC_->freeControl(e.control);
     si_->freeState(e.end);
   }
-  si_->freeState(target);
 
   const bool approximate = progress.solution == nullptr;
   Motion* end = progress.end();

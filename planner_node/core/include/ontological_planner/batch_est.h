@@ -18,9 +18,10 @@ namespace ontological_planner::core
  * over its propagators' physics worlds (one per thread of PlannerParameters::threads; ExpansionPipeline).
  *
  * With one propagator it is OMPL's EST (its solve()). With n propagators the threads draw expansions one after the
- * other as OMPL's EST draws one (a motion of a grid cell, picked in inverse proportion to the cell's motions; a
- * target near it, or with the goal bias the goal's sample, which a single control sample does not use; a control
- * from the motion's state and a duration), each propagating its own while the others draw and add; the motions
+ * other as OMPL's EST draws one (a motion of a grid cell, picked in inverse proportion to the cell's motions;
+ * the goal bias's number, though the target it picks is not sampled: a single control sample does not use it, and
+ * a state near a tree state is never invalid in the world state space; a control from the motion's state and a
+ * duration), each propagating its own while the others draw and add; the motions
  * join the grid in the order drawn, the run stopping at the first that reaches the goal; until it is added, an
  * expansion counts as a motion of the cell it starts from, whose weight the draws in flight see. A draw follows the
  * addition of the expansion a window before it (the pipeline's), so the same seed and number of propagators give
@@ -40,7 +41,7 @@ public:
   void clear() override;
 
 private:
-  /** One drawn expansion: from existing with control for steps (none where no target was found near it). */
+  /** One drawn expansion: from existing with control for steps. */
   struct Expansion
   {
     Motion* existing{nullptr};
@@ -53,8 +54,8 @@ private:
   using Progress = control_tree::Progress<Motion>;
 
   ompl::base::PlannerStatus solveInPipeline(const ompl::base::PlannerTerminationCondition& ptc);
-  /** Draws expansion e from the grid as it stands; target: scratch for the state sampled near its motion. */
-  void draw(Expansion& e, ompl::base::State* target, ompl::base::GoalSampleableRegion* goal);
+  /** Draws expansion e from the grid as it stands; goal: the problem's (its goal bias's number is drawn). */
+  void draw(Expansion& e, const ompl::base::GoalSampleableRegion* goal);
   /** Adds e's motion if it lasted the shortest duration; true when it satisfies the goal. */
   bool add(const Expansion& e, ompl::base::Goal& goal, Progress& progress);
 
