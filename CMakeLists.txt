@@ -163,7 +163,7 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_scene PRIVATE SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
   foreach(core_test test_physics test_knowledge_rules test_knowledge_instantiator test_motion_planner test_batch_rrt test_batch_kpiece1 test_batch_est test_batch_pdst
-                    test_expansion_pipeline
+                    test_expansion_pipeline test_nearest_neighbors
                     test_state_guided_sst
                     test_guidance test_carrying
                     test_push_guidance)

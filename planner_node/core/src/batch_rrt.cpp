@@ -2,8 +2,8 @@
 
 #include "ontological_planner/control_tree.h"
 #include "ontological_planner/expansion_pipeline.h"
+#include "ontological_planner/planar_nearest_neighbors.h"
 
-#include <ompl/tools/config/SelfConfig.h>
 
 #include <functional>
 #include <stdexcept>
@@ -32,7 +32,7 @@ void BatchRRT::setup()
 {
   ompl::base::Planner::setup();
   if (!nn_)
-    nn_.reset(ompl::tools::SelfConfig::getDefaultNearestNeighbors<Motion*>(this));
+    nn_ = treeNearestNeighbors<Motion>(this);
   nn_->setDistanceFunction([this](const Motion* a, const Motion* b) { return si_->distance(a->state, b->state); });
   ExpansionPipeline::setUp(propagators_);
 }

@@ -2,10 +2,10 @@
 
 #include "ontological_planner/control_tree.h"
 #include "ontological_planner/expansion_pipeline.h"
+#include "ontological_planner/planar_nearest_neighbors.h"
 
 #include <ompl/base/goals/GoalRegion.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
-#include <ompl/tools/config/SelfConfig.h>
 
 #include <limits>
 #include <utility>
@@ -37,10 +37,10 @@ void StateGuidedSST::setup()
 {
   ompl::base::Planner::setup();
   if (!nn_)
-    nn_.reset(ompl::tools::SelfConfig::getDefaultNearestNeighbors<Motion*>(this));
+    nn_ = treeNearestNeighbors<Motion>(this);
   nn_->setDistanceFunction([this](const Motion* a, const Motion* b) { return si_->distance(a->state, b->state); });
   if (!witnesses_)
-    witnesses_.reset(ompl::tools::SelfConfig::getDefaultNearestNeighbors<Witness*>(this));
+    witnesses_ = treeNearestNeighbors<Witness>(this);
   witnesses_->setDistanceFunction(
       [this](const Witness* a, const Witness* b) { return si_->distance(a->state, b->state); });
   if (pdef_ && pdef_->hasOptimizationObjective())

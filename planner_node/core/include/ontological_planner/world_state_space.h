@@ -55,6 +55,8 @@ public:
   void freeState(ompl::base::State* state) const override;
 
   double distance(const ompl::base::State* a, const ompl::base::State* b) const override;
+  /** \brief The offsets of the x of the bodies whose planar positions distance() counts (y follows each). */
+  const std::vector<unsigned int>& planarOffsets() const { return planar_; }
   double getMaximumExtent() const override;
   ompl::base::StateSamplerPtr allocDefaultStateSampler() const override;
   void registerProjections() override;
