@@ -107,9 +107,9 @@ public:
   {
     if (elements_.empty())
       throw std::runtime_error("PlanarNearestNeighbors: nearest asked of no elements");
-    std::vector<T> nbh;
-    nearestK(data, 1, nbh);
-    return nbh.front();
+    squaredDistances(data);
+    rankExactly(data, kthSquared(1));
+    return elements_[ranked_.front().second];
   }
 
   void nearestK(const T& data, std::size_t k, std::vector<T>& nbh) const override
@@ -118,17 +118,7 @@ public:
     if (k == 0 || elements_.empty())
       return;
     squaredDistances(data);
-    double bound = 0.0;
-    if (k == 1)
-      bound = *std::min_element(squared_.begin(), squared_.end());
-    else
-    {
-      kth_.assign(squared_.begin(), squared_.end());
-      const auto kth = kth_.begin() + static_cast<std::ptrdiff_t>(std::min(k, kth_.size()) - 1);
-      std::nth_element(kth_.begin(), kth, kth_.end());
-      bound = *kth;
-    }
-    rankExactly(data, bound);
+    rankExactly(data, kthSquared(k));
     for (size_t i = 0; i < ranked_.size() && i < k; ++i)
       nbh.push_back(elements_[ranked_[i].second]);
   }
@@ -183,6 +173,17 @@ private:
       for (size_t i = 0; i < n; ++i)
         sum[i] += (qc - values[i]) * (qc - values[i]);
     }
+  }
+
+  /** The k-th smallest of squared_ (the largest where fewer), k >= 1. */
+  double kthSquared(std::size_t k) const
+  {
+    if (k == 1)
+      return *std::min_element(squared_.begin(), squared_.end());
+    kth_.assign(squared_.begin(), squared_.end());
+    const auto kth = kth_.begin() + static_cast<std::ptrdiff_t>(std::min(k, kth_.size()) - 1);
+    std::nth_element(kth_.begin(), kth, kth_.end());
+    return *kth;
   }
 
   /** ranked_: the elements whose squared sum is within bound (and the rounding margin), by the exact distance
