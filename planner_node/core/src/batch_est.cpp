@@ -3,7 +3,6 @@
 #include "ontological_planner/control_tree.h"
 #include "ontological_planner/expansion_pipeline.h"
 
-
 #include <memory>
 #include <utility>
 #include <vector>

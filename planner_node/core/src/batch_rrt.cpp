@@ -4,7 +4,6 @@
 #include "ontological_planner/expansion_pipeline.h"
 #include "ontological_planner/planar_nearest_neighbors.h"
 
-
 #include <functional>
 #include <stdexcept>
 #include <utility>
