@@ -11,7 +11,7 @@
 #   threads            threads of a request, each with its own ODE world; 1 (the default): same seed, same
 #                      tree. More: as parallel_mode says
 #   parallel_mode      how more threads plan: one_tree (any planner): one tree whose expansions the threads
-#                      propagate at once, same seed and threads, same tree (RRT, SST and PDST without
+#                      propagate at once, same seed and threads, same tree (RRT, SST, PDST and EST without
 #                      knowledge: the tree of one thread, whatever the threads; SST with knowledge: the same
 #                      tree for any number above one); race: instances with seeds seed,
 #                      seed + 1, ... race, the first exact, re-simulated solution wins and the response names its

@@ -200,6 +200,30 @@ struct TreeProblem
   ompl::base::PlannerStatus status;
 };
 
+/** Without knowledge, two and three worlds of a planner from make grow the tree and path of one world (seeds 1 and 2
+ * of each scene). */
+inline void expectSeveralWorldsGrowTheTreeOfOne(const TreeProblem::Make& make, const std::vector<std::string>& scenes)
+{
+  ASSERT_TRUE(odeRandomPerThread());
+  for (const std::string& name : scenes)
+  {
+    const Scene scene = loadScene(kSource + "/scenes/" + name + "/scene.yaml");
+    for (const unsigned int seed : {1u, 2u})
+    {
+      TreeProblem one(scene, false, seed, 1, make);
+      ASSERT_EQ(one.status, ompl::base::PlannerStatus::EXACT_SOLUTION) << name << " seed " << seed;
+      for (const unsigned int worlds : {2u, 3u})
+      {
+        const std::string what = name + " seed " + std::to_string(seed) + ", " + std::to_string(worlds) + " worlds";
+        TreeProblem several(scene, false, seed, worlds, make);
+        EXPECT_EQ(several.status, ompl::base::PlannerStatus::EXACT_SOLUTION) << what;
+        EXPECT_EQ(several.treeStates(), one.treeStates()) << what;
+        EXPECT_EQ(several.path(), one.path()) << what;
+      }
+    }
+  }
+}
+
 /** Propagates from a state holding the robot at (x, y), commanding (vx, vy) for duration seconds. */
 struct PushExperiment
 {

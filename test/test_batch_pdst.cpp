@@ -50,24 +50,7 @@ TEST(BatchPDST, WithoutKnowledgeTwoAndThreeWorldsGrowTheTreeOfOne)
 {
   // each scene's runs draw again a tenth of their expansions or more: where an addition left another segment on top
   // than predicted, or a draw took another count of random numbers
-  ASSERT_TRUE(odeRandomPerThread());
-  for (const std::string name : {"weak_push", "chain_2", "scale_16"})
-  {
-    const Scene scene = loadScene(kSource + "/scenes/" + name + "/scene.yaml");
-    for (const unsigned int seed : {1u, 2u})
-    {
-      TreeProblem one(scene, false, seed, 1, batchPdst(false));
-      ASSERT_EQ(one.status, ompl::base::PlannerStatus::EXACT_SOLUTION) << name << " seed " << seed;
-      for (const unsigned int worlds : {2u, 3u})
-      {
-        const std::string what = name + " seed " + std::to_string(seed) + ", " + std::to_string(worlds) + " worlds";
-        TreeProblem several(scene, false, seed, worlds, batchPdst(false));
-        EXPECT_EQ(several.status, ompl::base::PlannerStatus::EXACT_SOLUTION) << what;
-        EXPECT_EQ(several.treeStates(), one.treeStates()) << what;
-        EXPECT_EQ(several.path(), one.path()) << what;
-      }
-    }
-  }
+  expectSeveralWorldsGrowTheTreeOfOne(batchPdst(false), {"weak_push", "chain_2", "scale_16"});
 }
 
 TEST(BatchPDST, APropagatorOverAnotherWorldIsRefused)

@@ -99,7 +99,7 @@ ompl::base::PlannerPtr createPlanner(const std::string& name, const ompl::contro
   else if (name == "SST")
     planner = withGoalBias<StateGuidedSST>(si, p.goal_bias, propagators, interchangeable_worlds, state_free_controls);
   else if (name == "EST")
-    planner = withGoalBias<BatchEST>(si, p.goal_bias, propagators, interchangeable_worlds);
+    planner = withGoalBias<BatchEST>(si, p.goal_bias, propagators, interchangeable_worlds, state_free_controls);
   else
   {
     std::string known;

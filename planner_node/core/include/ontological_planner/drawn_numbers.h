@@ -6,6 +6,7 @@
 #include <ompl/control/Control.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <cstdint>
 #include <stdexcept>
 #include <vector>
 
@@ -68,6 +69,34 @@ private:
   std::vector<double> numbers_;
   size_t next_{0};
   Mode mode_{Mode::Draw};
+};
+
+/**
+ * \brief The uniform numbers of one draw as a function of its key: whatever was drawn before it, a draw with the same
+ * seed and key takes the same numbers (splitmix64 over the key). BatchEST keys the choices of a state-free draw by the
+ * draw's place in the order and what it chooses among, so that the same draw made again from a tree that grew
+ * meanwhile changes only where the growth touches what it chose.
+ */
+class KeyedNumbers
+{
+public:
+  KeyedNumbers(uint64_t seed, uint64_t first, uint64_t second)
+    : state_(mix(seed ^ mix(first + 0x632BE59BD9B4E019ULL) ^ mix(second + 0x9E3779B97F4A7C15ULL)))
+  {
+  }
+  /** \brief In [0, 1), 53 random bits. */
+  double uniform01() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+
+private:
+  static uint64_t mix(uint64_t z)
+  {
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    return z ^ (z >> 31);
+  }
+  uint64_t next() { return mix(state_ += 0x9E3779B97F4A7C15ULL); }
+
+  uint64_t state_;
 };
 
 /** \brief A control sampler whose draw from a state can be made again from another with the same numbers. */

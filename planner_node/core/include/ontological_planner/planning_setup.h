@@ -32,8 +32,8 @@ struct PlannerParameters
   unsigned int threads{1};
   /// how more than one thread plans. "one_tree" (any planner): one tree whose expansions the threads propagate at
   /// once (BatchKPIECE1, BatchRRT, StateGuidedSST, BatchEST, BatchPDST over ExpansionPipeline): the same seed and
-  /// number of threads give the same tree; RRT, SST and PDST without knowledge grow the tree of one thread with any
-  /// number.
+  /// number of threads give the same tree; RRT, SST, PDST and EST without knowledge grow the tree of one thread with
+  /// any number.
   /// "race": the planner's instances with seeds seed, seed + 1, ... race; the first
   /// exact, re-simulated solution wins: the answer is the winner's (PlanResult::seed names it), which one wins
   /// depends on the scheduler, and a run of 1 thread with the winner's seed gives the same answer. "auto":
