@@ -36,7 +36,7 @@ void BatchEST::clear()
   draws_ = 0;
   cell_index_.clear();
   cells_.clear();
-  motion_index_.clear();
+  motions_added_ = 0;
   weight_sums_.clear();
   leaves_ = 0;
 }
@@ -64,11 +64,11 @@ void BatchEST::setWeight(size_t index, double weight)
 
 void BatchEST::noteAdded(Motion* motion)
 {
-  motion_index_.emplace(motion, motion_index_.size());
   const GridCell* cell = cellOf(motion->state);
   const auto [known, made] = cell_index_.emplace(cell, cells_.size());
   if (made)
-    cells_.push_back(cell);
+    cells_.push_back({cell, {}});
+  cells_[known->second].motions.push_back(motions_added_++);  // addMotion appended motion to the cell's motions
   setWeight(known->second, 1.0 / cell->data.size());  // as OMPL's EST weighs its cells
 }
 
@@ -90,18 +90,19 @@ BatchEST::Motion* BatchEST::keyedMotion(uint64_t draw) const
     }
   }
   // in the cell, the motion of the least number: a motion added to it changes the pick only where it comes first
-  Motion* picked = nullptr;
+  const NumberedCell& picked_cell = cells_[first];
+  size_t picked = 0;
   double least = 2.0;
-  for (Motion* motion : cells_[first]->data.motions_)
+  for (size_t i = 0; i < picked_cell.motions.size(); ++i)
   {
-    const double number = KeyedNumbers(~draw_seed_, draw, motion_index_.at(motion)).uniform01();
+    const double number = KeyedNumbers(~draw_seed_, draw, picked_cell.motions[i]).uniform01();
     if (number < least)
     {
       least = number;
-      picked = motion;
+      picked = i;
     }
   }
-  return picked;
+  return picked_cell.cell->data.motions_[picked];
 }
 
 ompl::base::PlannerStatus BatchEST::solve(const ompl::base::PlannerTerminationCondition& ptc)

@@ -88,9 +88,15 @@ private:
   bool state_free_controls_;
   uint64_t draw_seed_{0};
   uint64_t draws_{0};
+  /** A grid cell and the numbers (in the order added) of its motions, in the order of its motions. */
+  struct NumberedCell
+  {
+    const GridCell* cell;
+    std::vector<uint64_t> motions;
+  };
   std::unordered_map<const GridCell*, size_t> cell_index_;  ///< the cells, numbered as made
-  std::vector<const GridCell*> cells_;
-  std::unordered_map<const Motion*, uint64_t> motion_index_;  ///< the motions, numbered as added
+  std::vector<NumberedCell> cells_;
+  uint64_t motions_added_{0};
   /// the cells' weights (leaves, a power of two of them) and their sums, a node's children at 2 i and 2 i + 1
   std::vector<double> weight_sums_;
   size_t leaves_{0};
