@@ -185,30 +185,34 @@ void StateGuidedSST::outdate(const Motion* added, const std::deque<Expansion*>& 
   }
 }
 
-bool StateGuidedSST::redraw(Expansion& e, ompl::base::State* scratch)
+bool StateGuidedSST::redraw(Expansion& e, ompl::base::State* scratch, ompl::control::Control* scratch_control)
 {
   const bool moved =  // the target
       e.goal_target && redrawable_goal_ && redrawable_goal_->sampleGoalAgain(e.target, e.target_numbers, scratch, *si_);
   // states that turn inactive or leave the tree were not selected, unless e's own turned inactive
-  if (!moved && !e.outdated && !e.from->inactive)
-    return false;
-  e.outdated = false;
-  Motion* selected = selectNode(e.target);
-  e.from_distance = si_->distance(selected->state, e.target);
-  if (selected == e.from)
-    return false;
-  Motion* drawn = e.from;
-  e.from = selected;
-  ++selected->children;
-  --drawn->children;
-  if (drawn->inactive)
-    retire(drawn);
-  if (redrawable_controls_)
+  bool reselected = false;
+  if (moved || e.outdated || e.from->inactive)
   {
-    e.control_numbers.replay();
-    redrawable_controls_->sample(e.control, e.from->state, e.control_numbers);
+    e.outdated = false;
+    Motion* selected = selectNode(e.target);
+    e.from_distance = si_->distance(selected->state, e.target);
+    if (selected != e.from)
+    {
+      Motion* drawn = e.from;
+      e.from = selected;
+      ++selected->children;
+      --drawn->children;
+      if (drawn->inactive)
+        retire(drawn);
+      reselected = true;
+    }
   }
-  return true;
+  if (!redrawable_controls_)
+    return reselected;
+  // from the same state too: knowledge may have changed meanwhile (a clearing plan found for its situation)
+  const bool changed =
+      redrawable_controls_->sampleAgain(e.control, e.from->state, e.control_numbers, scratch_control, *siC_);
+  return reselected || changed;
 }
 
 double StateGuidedSST::goalDistance(const ompl::base::Goal& goal, const ompl::base::State* state) const
@@ -300,6 +304,7 @@ ompl::base::PlannerStatus StateGuidedSST::solve(const ompl::base::PlannerTermina
     e.target = si_->allocState();
   }
   ompl::base::State* scratch = si_->allocState();
+  ompl::control::Control* scratch_control = siC_->allocControl();
   Progress progress;
   progress.solution_cost = objective_->infiniteCost();
   size_t judged = 0;
@@ -325,7 +330,9 @@ ompl::base::PlannerStatus StateGuidedSST::solve(const ompl::base::PlannerTermina
     return add(slots[i], *goal, progress, in_flight);
   };
   if (revising)
-    steps.revise = [&](size_t i) { return slots[i].drawn_after < judged && redraw(slots[i], scratch); };
+    steps.revise = [&](size_t i) {
+      return slots[i].drawn_after < judged && redraw(slots[i], scratch, scratch_control);
+    };
   const size_t revised = pipeline.run(steps, ptc);
   for (auto& e : slots)
   {
@@ -334,6 +341,7 @@ ompl::base::PlannerStatus StateGuidedSST::solve(const ompl::base::PlannerTermina
     si_->freeState(e.target);
   }
   si_->freeState(scratch);
+  siC_->freeControl(scratch_control);
   OMPL_INFORM("%s: Created %u states (%zu expansions propagated again from another state)", getName().c_str(),
               nn_->size(), revised);
 

@@ -4,6 +4,7 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/State.h>
 #include <ompl/control/Control.h>
+#include <ompl/control/SpaceInformation.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include <cstdint>
@@ -107,6 +108,17 @@ public:
   /** \brief Recording: draws a control from state as ControlSampler::sample(control, state) does, noting its numbers;
    * replaying: the control those numbers give from state (a control they gave whatever the state is kept). */
   virtual void sample(ompl::control::Control* control, const ompl::base::State* state, DrawnNumbers& numbers) = 0;
+
+  /** \brief Draws control again from state with the numbers noted when it was drawn, the control it was in scratch
+   * (a control of si); true when that changed it. */
+  bool sampleAgain(ompl::control::Control* control, const ompl::base::State* state, DrawnNumbers& numbers,
+                   ompl::control::Control* scratch, const ompl::control::SpaceInformation& si)
+  {
+    si.copyControl(scratch, control);
+    numbers.replay();
+    sample(control, state, numbers);
+    return !si.equalControls(scratch, control);
+  }
 };
 
 /** \brief A goal whose samples depend on what the planner's tree holds, and can be drawn again with the same numbers

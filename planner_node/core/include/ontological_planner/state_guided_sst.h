@@ -116,10 +116,12 @@ private:
 
   /** Draws e from the tree as it stands; e.from counts it as a child until add(). */
   void draw(Expansion& e, ompl::base::GoalSampleableRegion* goal);
-  /** Draws e again from the tree as it stands: its target where redrawable, its state where the target moved, e is
-   * outdated or its state turned inactive, then its control where redrawable; true when that gives another state
-   * (e's child count moves to it, and the state drawn is removed if it has turned an inactive leaf). */
-  bool redraw(Expansion& e, ompl::base::State* scratch);
+  /** Draws e again from the tree and knowledge as they stand: its target where redrawable, its state where the
+   * target moved, e is outdated or its state turned inactive, then its control where redrawable (from the same state
+   * too: knowledge may have changed); true when that gives another state (e's child count moves to it, and the
+   * state drawn is removed if it has turned an inactive leaf) or another control. scratch, scratch_control: a state
+   * and a control of the planner's. */
+  bool redraw(Expansion& e, ompl::base::State* scratch, ompl::control::Control* scratch_control);
   /** Marks the expansions in flight whose selection the motion just added might change (outdated). */
   void outdate(const Motion* added, const std::deque<Expansion*>& in_flight) const;
   /** Judges e's motion against the witnesses and adds it (outdating those in flight it concerns); true when the
