@@ -1,10 +1,12 @@
-// gtest (ROS-free): the planner behind "EST" picks its motions from numbers keyed to the draw; with several worlds it
-// grows one tree of true propagations, the same for a seed: the tree of one world, with knowledge too (its controls
-// drawn again from the state picked again).
+// gtest (ROS-free): the planner behind "EST" is OMPL's EST with one world where its controls are drawn from the
+// state; with several it grows one tree of true propagations, the same for a seed, without knowledge (its picks keyed
+// to the draw) the tree of one world.
 #include "core_fixture.h"
 #include "ontological_planner/batch_est.h"
 #include "ontological_planner/drawn_numbers.h"
 #include "ontological_planner/motion_planner.h"
+
+#include <ompl/control/planners/est/EST.h>
 
 #include <gtest/gtest.h>
 
@@ -16,14 +18,17 @@ using namespace test_support;
 
 namespace
 {
-/** BatchEST as MotionPlanner makes it: state-free controls without knowledge. */
-TreeProblem::Make batchEst(bool knowledge)
+/** BatchEST with state-free controls (keyed picks) or with controls from the state (OMPL's picks). */
+TreeProblem::Make batchEstWith(bool state_free_controls)
 {
-  return [knowledge](const ompl::control::SpaceInformationPtr& si,
-                     const std::vector<ompl::control::SpaceInformationPtr>& propagators) {
-    return std::make_shared<BatchEST>(si, propagators, true, !knowledge);
+  return [state_free_controls](const ompl::control::SpaceInformationPtr& si,
+                               const std::vector<ompl::control::SpaceInformationPtr>& propagators) {
+    return std::make_shared<BatchEST>(si, propagators, true, state_free_controls);
   };
 }
+
+/** BatchEST as MotionPlanner makes it: state-free controls without knowledge. */
+TreeProblem::Make batchEst(bool knowledge) { return batchEstWith(!knowledge); }
 }  // namespace
 
 TEST(KeyedNumbers, AKeyTakesTheSameNumbersWhateverWasDrawnBeforeAndOtherKeysOthers)
@@ -58,6 +63,24 @@ TEST(KeyedNumbers, TheFirstNumbersOfNeighbouringKeysAreUniform)
   }
 }
 
+TEST(BatchEST, WithControlsFromTheStateAndOneWorldItGrowsTheTreeOfOmplsEST)
+{
+  const Scene clutter = loadScene(kSource + "/scenes/clutter_4/scene.yaml");
+  for (const bool knowledge : {true, false})
+    for (const unsigned int seed : {1u, 2u})
+    {
+      const std::string what = std::string(knowledge ? "knowledge" : "baseline") + " seed " + std::to_string(seed);
+      TreeProblem ompl_est(clutter, knowledge, seed, 1, [](const auto& si, const auto&) {
+        return std::make_shared<ompl::control::EST>(si);
+      });
+      TreeProblem batch_est(clutter, knowledge, seed, 1, batchEstWith(false));
+      ASSERT_EQ(ompl_est.status, ompl::base::PlannerStatus::EXACT_SOLUTION) << what;
+      EXPECT_EQ(batch_est.status, ompl::base::PlannerStatus::EXACT_SOLUTION) << what;
+      EXPECT_EQ(batch_est.treeStates(), ompl_est.treeStates()) << what;
+      EXPECT_EQ(batch_est.path(), ompl_est.path()) << what;
+    }
+}
+
 TEST(BatchEST, APropagatorOverAnotherWorldIsRefused)
 {
   PlanningSetup room(paperRoom(), reasoner(), PlanningOptions());
@@ -72,14 +95,6 @@ TEST(BatchEST, WithoutKnowledgeTwoAndThreeWorldsGrowTheTreeOfOne)
   // a draw is made again right before its addition from the tree as one world has it: where the additions since
   // its draw changed a weight on its way down or added a motion to its cell that comes first, it is propagated again
   expectSeveralWorldsGrowTheTreeOfOne(batchEst(false), {"weak_push", "chain_2", "scale_16"});
-}
-
-TEST(BatchEST, WithKnowledgeAnyNumberOfThreadsGrowsTheTreeOfOne)
-{
-  // a draw made again picks its motion as above and draws its control again from that motion's state with the
-  // numbers it drew
-  ASSERT_TRUE(odeRandomPerThread());
-  expectTheTreeOfOneThreadWithMore("EST", {"chain_2", "chain_3", "weak_push"}, true);
 }
 
 TEST(BatchEST, TwoWorldsGrowOneTreeTheSameForASeedEachEdgeItsControlPropagated)

@@ -32,7 +32,7 @@ void BatchEST::clear()
 {
   ompl::control::EST::clear();
   control_sampler_.reset();
-  redrawable_controls_ = nullptr;
+  pending_.clear();
   draws_ = 0;
   cell_index_.clear();
   cells_.clear();
@@ -105,47 +105,54 @@ BatchEST::Motion* BatchEST::keyedMotion(uint64_t draw) const
   return picked_cell.cell->data.motions_[picked];
 }
 
+ompl::base::PlannerStatus BatchEST::solve(const ompl::base::PlannerTerminationCondition& ptc)
+{
+  if (!state_free_controls_ && propagators_.size() == 1 && propagators_.front().get() == siC_)
+    return ompl::control::EST::solve(ptc);
+  return solveInPipeline(ptc);
+}
+
 void BatchEST::draw(Expansion& e, const ompl::base::GoalSampleableRegion* goal)
 {
   e.draw = draws_++;
-  e.existing = keyedMotion(e.draw);
+  e.existing = state_free_controls_ ? keyedMotion(e.draw) : selectMotion();
   // OMPL's EST samples its target here, the goal's sample with the goal bias, else a valid state near the motion;
   // a single control sample does not use it, and a state near a tree state is valid in the world state space (its
   // sampler clears the forbidden-contact flag and stays within the bounds), so the draw only takes the bias's number
   if (goal)
     rng_.uniform01();
-  if (redrawable_controls_)
-  {
-    e.control_numbers.record();
-    redrawable_controls_->sample(e.control, e.existing->state, e.control_numbers);
-  }
-  else
-    control_sampler_->sampleNext(e.control, e.existing->control, e.existing->state);
+  control_sampler_->sampleNext(e.control, e.existing->control, e.existing->state);
   e.steps = control_sampler_->sampleStepCount(siC_->getMinControlDuration(), siC_->getMaxControlDuration());
+  if (state_free_controls_)
+    return;
+  // the draws that follow before it is added weigh its cell as if it held the motion it will add (near it)
+  e.pending_in = cellOf(e.existing->state);
+  ++pending_[e.pending_in];
+  reweigh(e.pending_in);
 }
 
-bool BatchEST::redraw(Expansion& e, ompl::control::Control* scratch)
-{
-  Motion* picked = keyedMotion(e.draw);
-  const bool moved = picked != e.existing;
-  e.existing = picked;
-  if (!redrawable_controls_)
-    return moved;
-  // from the same state too: knowledge may have changed meanwhile (a clearing plan found for its situation)
-  const bool changed =
-      redrawable_controls_->sampleAgain(e.control, e.existing->state, e.control_numbers, scratch, *siC_);
-  return moved || changed;
-}
-
-const BatchEST::GridCell* BatchEST::cellOf(const ompl::base::State* state) const
+BatchEST::GridCell* BatchEST::cellOf(const ompl::base::State* state) const
 {
   ompl::Grid<MotionInfo>::Coord coord(projectionEvaluator_->getDimension());
   projectionEvaluator_->computeCoordinates(state, coord);
   return tree_.grid.getCell(coord);
 }
 
+void BatchEST::reweigh(GridCell* cell)
+{
+  const auto p = pending_.find(cell);
+  const double expected = static_cast<double>(cell->data.size()) + (p == pending_.end() ? 0.0 : p->second);
+  pdf_.update(cell->data.elem_, 1.0 / expected);
+}
+
 bool BatchEST::add(const Expansion& e, ompl::base::Goal& goal, Progress& progress)
 {
+  if (!state_free_controls_)
+  {
+    if (--pending_[e.pending_in] == 0)
+      pending_.erase(e.pending_in);
+    reweigh(e.pending_in);
+  }
   if (e.valid_steps < siC_->getMinControlDuration())
     return false;
   auto* motion = new Motion(siC_);
@@ -154,13 +161,16 @@ bool BatchEST::add(const Expansion& e, ompl::base::Goal& goal, Progress& progres
   motion->steps = e.valid_steps;
   motion->parent = e.existing;
   addMotion(motion);
-  noteAdded(motion);
+  if (state_free_controls_)
+    noteAdded(motion);
+  else if (!pending_.empty())
+    reweigh(cellOf(motion->state));
   double distance = 0.0;
   const bool solved = goal.isSatisfied(motion->state, &distance);
   return progress.record(motion, solved, distance);
 }
 
-ompl::base::PlannerStatus BatchEST::solve(const ompl::base::PlannerTerminationCondition& ptc)
+ompl::base::PlannerStatus BatchEST::solveInPipeline(const ompl::base::PlannerTerminationCondition& ptc)
 {
   checkValidity();
   ompl::base::Goal* goal = pdef_->getGoal().get();
@@ -171,16 +181,15 @@ ompl::base::PlannerStatus BatchEST::solve(const ompl::base::PlannerTerminationCo
     si_->copyState(motion->state, start);
     siC_->nullControl(motion->control);
     addMotion(motion);
-    noteAdded(motion);
+    if (state_free_controls_)
+      noteAdded(motion);
   }
   if (tree_.grid.size() == 0)
     return control_tree::invalidStart(*this);
-  if (!sampler_)  // unused: allocated as OMPL's EST does, for the seeds of the RNGs after it
-    sampler_ = si_->allocValidStateSampler();
+  if (!sampler_)
+    sampler_ = si_->allocValidStateSampler();  // unused, allocated as OMPL's EST does for the seeds of the RNGs after it
   if (!control_sampler_)
     control_sampler_ = siC_->allocControlSampler();
-  redrawable_controls_ =
-      state_free_controls_ ? nullptr : dynamic_cast<RedrawableControlSampler*>(control_sampler_.get());
 
   const ExpansionPipeline pipeline(propagators_, interchangeable_worlds_);
   std::vector<Expansion> slots(pipeline.slots());
@@ -189,7 +198,6 @@ ompl::base::PlannerStatus BatchEST::solve(const ompl::base::PlannerTerminationCo
     e.control = siC_->allocControl();
     e.end = si_->allocState();
   }
-  ompl::control::Control* scratch = siC_->allocControl();
   Progress progress;
   ExpansionPipeline::Steps steps;
   steps.window = [&] { return pipeline.window(tree_.size); };
@@ -199,19 +207,33 @@ ompl::base::PlannerStatus BatchEST::solve(const ompl::base::PlannerTerminationCo
     e.valid_steps = world.propagateWhileValid(e.existing->state, e.control, static_cast<int>(e.steps), e.end);
   };
   steps.add = [&](size_t i) { return add(slots[i], *goal, progress); };
-  draw_seed_ = static_cast<uint64_t>(rng_.uniformInt(0, INT_MAX)) << 31 ^
-               static_cast<uint64_t>(rng_.uniformInt(0, INT_MAX));
-  // right before its addition a draw is made again from the tree as one world has it, and where that picks another
-  // motion, its control drawn again from that motion's state and propagated again
-  if (pipeline.worlds() > 1 && interchangeable_worlds_ && (state_free_controls_ || redrawable_controls_))
-    steps.revise = [&](size_t i) { return redraw(slots[i], scratch); };
+  if (state_free_controls_)
+  {
+    draw_seed_ = static_cast<uint64_t>(rng_.uniformInt(0, INT_MAX)) << 31 ^
+                 static_cast<uint64_t>(rng_.uniformInt(0, INT_MAX));
+    // right before its addition a draw is made again from the tree as one world has it, and where that picks another
+    // motion, propagated again from it (its control and duration do not depend on the state)
+    if (pipeline.worlds() > 1 && interchangeable_worlds_)
+      steps.revise = [&](size_t i) {
+        Motion* picked = keyedMotion(slots[i].draw);
+        if (picked == slots[i].existing)
+          return false;
+        slots[i].existing = picked;
+        return true;
+      };
+  }
   const size_t drawn_again = pipeline.run(steps, ptc);
+  std::vector<GridCell*> pending_in;  // the expansions in flight when the goal was reached: not added
+  for (const auto& [cell, expansions] : pending_)
+    pending_in.push_back(cell);
+  pending_.clear();
+  for (GridCell* cell : pending_in)
+    reweigh(cell);
   for (auto& e : slots)
   {
     siC_->freeControl(e.control);
     si_->freeState(e.end);
   }
-  siC_->freeControl(scratch);
 
   const bool approximate = progress.solution == nullptr;
   Motion* end = progress.end();

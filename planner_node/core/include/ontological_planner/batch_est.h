@@ -2,13 +2,13 @@
 #define ONTOLOGICAL_PLANNER_BATCH_EST_H
 
 #include "ontological_planner/control_tree.h"
-#include "ontological_planner/drawn_numbers.h"
 
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/control/ControlSampler.h>
 #include <ompl/control/SpaceInformation.h>
 #include <ompl/control/planners/est/EST.h>
 
+#include <map>
 #include <unordered_map>
 #include <vector>
 
@@ -18,29 +18,29 @@ namespace ontological_planner::core
  * \brief The planner behind "EST": OMPL's control EST whose expansions are propagated several at a time, spread
  * over its propagators' physics worlds (one per thread of PlannerParameters::threads; ExpansionPipeline).
  *
- * Each draw is OMPL's EST's in distribution: a motion of a grid cell, the cell picked in inverse proportion to its
- * motions; the goal bias's number, though the target it picks is not sampled (a single control sample does not use
- * it, and a state near a tree state is never invalid in the world state space); a control from the motion's state
- * and a duration.
+ * Each draw is OMPL's EST's: a motion of a grid cell, the cell picked in inverse proportion to its motions; the goal
+ * bias's number, though the target it picks is not sampled (a single control sample does not use it, and a state near
+ * a tree state is never invalid in the world state space); a control from the motion's state and a duration.
  *
- * The motion is picked from numbers keyed to the draw (KeyedNumbers), with one world as with more: down a tree of
- * the cells' weights, each branch taken with its share of the weight, and in the cell the motion of the least keyed
- * number. So a draw made again from a tree that grew meanwhile picks another motion only where the growth changed a
- * weight along its way down or added to its cell a motion that comes first. With several interchangeable worlds
- * the threads grow the tree of one world: right before its addition each expansion is drawn again, and where that
- * picks another motion, its control is drawn again from that motion's state with the numbers it drew (controls that
- * ignore the state, the baseline's, stay as they are; a RedrawableControlSampler's, knowledge's, are drawn again)
- * and it is propagated again (2-4 % of the expansions without knowledge on scale_64, scale_256 and weak_push).
- * With worlds that are not interchangeable (knowledge with a gripper) expansion k is world k mod n's and is drawn
- * a window after the addition of the one a window before it (the pipeline's), so the same seed and number of
- * propagators give the same tree.
+ * Where the controls do not depend on the state (the baseline) the motion is picked from numbers keyed to the draw
+ * (KeyedNumbers; with one world as with more): down a tree of the cells' weights, each branch taken with its share of
+ * the weight, and in the cell the motion of the least keyed number. So a draw made again from a tree that grew
+ * meanwhile picks another motion only where the growth changed a weight along its way down or added a motion to its
+ * cell that comes first: with several interchangeable worlds the threads grow the tree of one world, each expansion
+ * drawn again right before its addition and, where it picks another motion, propagated again (2-4 % of them on
+ * scale_64, scale_256 and weak_push). Otherwise (knowledge) it is OMPL's EST with one world (its solve()); with n the
+ * threads draw one after the other, each propagating its own while the others draw and add, the motions joining
+ * the grid in the order drawn, the run stopping at the first that reaches the goal; until it is added, an expansion
+ * counts as a motion of the cell it starts from, whose weight the draws in flight see. A draw follows the addition
+ * of the expansion a window before it (the pipeline's), so the same seed and number of propagators give the same
+ * tree.
  */
 class BatchEST : public ompl::control::EST
 {
 public:
   /** \brief propagators: the SpaceInformation of each thread's world (none: si's own world, one thread);
    * interchangeable worlds: a propagation gives the same in any of them (ExpansionPipeline); state-free controls:
-   * the control sampler ignores the state (the baseline's), so a draw made again keeps its control.
+   * the control sampler ignores the state (the baseline's).
    * \throws std::invalid_argument for a propagator over another state space. */
   BatchEST(const ompl::control::SpaceInformationPtr& si, std::vector<ompl::control::SpaceInformationPtr> propagators,
            bool interchangeable_worlds, bool state_free_controls);
@@ -59,28 +59,30 @@ private:
     unsigned int steps{0};
     ompl::base::State* end{nullptr};
     unsigned int valid_steps{0};  ///< steps propagated before the first invalid state
-    DrawnNumbers control_numbers;  ///< a redrawable control's
+    GridCell* pending_in{nullptr};  ///< the cell of existing, whose weight counts the expansion until it is added
   };
   using Progress = control_tree::Progress<Motion>;
 
+  ompl::base::PlannerStatus solveInPipeline(const ompl::base::PlannerTerminationCondition& ptc);
   /** Draws expansion e from the grid as it stands; goal: the problem's (its goal bias's number is drawn). */
   void draw(Expansion& e, const ompl::base::GoalSampleableRegion* goal);
-  /** Right before e's addition: draws e again from the tree and knowledge as they stand; true when that picked
-   * another motion or drew another control (scratch: a control of the planner's). */
-  bool redraw(Expansion& e, ompl::control::Control* scratch);
   /** Adds e's motion if it lasted the shortest duration; true when it satisfies the goal. */
   bool add(const Expansion& e, ompl::base::Goal& goal, Progress& progress);
 
   std::vector<ompl::control::SpaceInformationPtr> propagators_;
   bool interchangeable_worlds_;
   /** The grid cell of state. */
-  const GridCell* cellOf(const ompl::base::State* state) const;
+  GridCell* cellOf(const ompl::base::State* state) const;
+  /** Weighs cell in inverse proportion to its motions and the expansions in flight from it. */
+  void reweigh(GridCell* cell);
 
-  /** The motion draw picks, from its keyed numbers and the tree as it stands. */
+  std::map<GridCell*, unsigned int> pending_;  ///< expansions in flight per cell (several worlds)
+
+  /** State-free controls: the motion draw picks, from its keyed numbers and the tree as it stands. */
   Motion* keyedMotion(uint64_t draw) const;
-  /** Motion joined the grid; its cell weighs one over its motions. */
+  /** State-free controls: motion joined the grid; its cell weighs one over its motions. */
   void noteAdded(Motion* motion);
-  /** The weight of the cell numbered index (in the order the cells were made). */
+  /** State-free controls: the weight of the cell numbered index (in the order the cells were made). */
   void setWeight(size_t index, double weight);
 
   bool state_free_controls_;
@@ -100,7 +102,6 @@ private:
   size_t leaves_{0};
   /// the controls of the draws, as the directed control sampler of OMPL's EST samples one (one sample, no target)
   ompl::control::ControlSamplerPtr control_sampler_;
-  RedrawableControlSampler* redrawable_controls_{nullptr};  ///< control_sampler_'s draws made again, if it can
 };
 
 }  // namespace ontological_planner::core

@@ -13,8 +13,9 @@ namespace ontological_planner::core
  * heading_bias the robot's planar velocity follows KnowledgeGoal::heading (to the push region of the
  * body occupying the goal, along the push, then to the goal), turned by up to heading_spread and at
  * kMinSpeedFraction to 1 of the robot's speed; otherwise, and whenever no state is given, it is drawn
- * uniformly from the control bounds as in the baseline. KPIECE1, RRT (BatchRRT), SST (StateGuidedSST), PDST
- * (BatchPDST) and EST (BatchEST) draw from it with the state they start from.
+ * uniformly from the control bounds as in the baseline. KPIECE1, RRT (BatchRRT), SST (StateGuidedSST) and PDST
+ * (BatchPDST) draw from it with the state they start from; EST through its directed control sampler, which passes
+ * it (BatchEST with several worlds with the state itself).
  *
  * With a gripper, a guided control carries KnowledgeGoal::gripperCommand (grasp in the grasp region, release
  * in the place region); every other control keeps the gripper as it is: with knowledge no grasp or release is
