@@ -1,11 +1,13 @@
 // gtest (ROS-free): the planner behind "SST" samples its controls from the state, keeps the valid part of a
-// motion, and keeps its tree sparse with witnesses.
+// motion, and keeps its tree sparse with witnesses; a control it draws again follows the knowledge as it stands.
 #include "core_fixture.h"
+#include "ontological_planner/drawn_numbers.h"
 #include "ontological_planner/motion_planner.h"
 #include "ontological_planner/state_guided_sst.h"
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/control/PathControl.h>
+#include <ompl/control/spaces/RealVectorControlSpace.h>
 #include <ompl/util/Console.h>
 
 #include <gtest/gtest.h>
@@ -61,7 +63,49 @@ struct SSTProblem
   std::vector<std::unique_ptr<PlanningSetup>> workers;
   std::shared_ptr<StateGuidedSST> planner;
 };
+
+/** Controls along a heading that the test turns (as knowledge turns it when a clearing plan is found): the first
+ * velocity the heading plus a drawn turn, the second a drawn speed. */
+class TurnedControls : public RedrawableControlSampler
+{
+public:
+  void sample(ompl::control::Control* control, const ompl::base::State*, DrawnNumbers& numbers) override
+  {
+    double* u = control->as<ompl::control::RealVectorControlSpace::ControlType>()->values;
+    u[0] = heading + numbers.uniformReal(rng_, -0.1, 0.1);
+    u[1] = numbers.uniform01(rng_);
+  }
+  double heading{0.0};
+
+private:
+  ompl::RNG rng_;
+};
 }  // namespace
+
+TEST(RedrawableControlSampler, AControlDrawnAgainFromTheSameStateFollowsTheKnowledgeAsItStands)
+{
+  PlanningSetup setup(paperRoom(), reasoner(), PlanningOptions());
+  const auto& si = *setup.spaceInformation();
+  const auto state = setup.initialState();
+  TurnedControls controls;
+  DrawnNumbers numbers;
+  ompl::control::Control* control = si.allocControl();
+  ompl::control::Control* scratch = si.allocControl();
+  numbers.record();
+  controls.sample(control, state.get(), numbers);
+  const double* u = control->as<ompl::control::RealVectorControlSpace::ControlType>()->values;
+  const double turn = u[0], speed = u[1];
+  EXPECT_FALSE(controls.sampleAgain(control, state.get(), numbers, scratch, si)) << "nothing changed";
+  EXPECT_EQ(u[0], turn);
+  EXPECT_EQ(u[1], speed);
+  controls.heading = 1.0;  // an addition since the draw turned the heading
+  EXPECT_TRUE(controls.sampleAgain(control, state.get(), numbers, scratch, si));
+  EXPECT_EQ(u[0], 1.0 + turn);  // the same numbers: the same turn and speed along the new heading
+  EXPECT_EQ(u[1], speed);
+  EXPECT_FALSE(controls.sampleAgain(control, state.get(), numbers, scratch, si)) << "drawn again as it stands";
+  si.freeControl(control);
+  si.freeControl(scratch);
+}
 
 TEST(StateGuidedSST, EveryEdgeIsItsControlPropagatedFromTheParentSomeUpToAnInvalidState)
 {
