@@ -8,7 +8,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -99,6 +101,36 @@ void expectTheSameAnswers(const WorldStateSpace& space, const ompl::NearestNeigh
     }
   }
 }
+
+/** PlanarNearestNeighbors::nearestAccepted answers as the first accepted element of a scan's nearestK with every
+ * element; here accepted: the elements whose robot lies left of x (the probes' nearest elements are on both sides). */
+void expectTheNearestAccepted(const WorldStateSpace& space, const PlanarNearestNeighbors<Element*>& planar,
+                              const ompl::NearestNeighbors<Element*>& scan, const std::vector<Element*>& probes,
+                              double x)
+{
+  const unsigned int robot_x = space.planarOffsets()[0];
+  const auto accept = [&](Element* const& e) {
+    return ontological_planner::core::stateValues(e->state)[robot_x] < x;
+  };
+  std::vector<Element*> all;
+  size_t accepted_first = 0;  // probes whose nearest element is accepted: the radius alone would do for them
+  for (Element* probe : probes)
+  {
+    scan.nearestK(probe, scan.size(), all);
+    const auto expected = std::find_if(all.begin(), all.end(), accept);
+    const std::optional<Element*> answer = planar.nearestAccepted(probe, accept);
+    accepted_first += !all.empty() && accept(all.front());
+    if (expected == all.end())
+    {
+      EXPECT_FALSE(answer.has_value());
+      continue;
+    }
+    ASSERT_TRUE(answer.has_value());
+    EXPECT_DOUBLE_EQ(space.distance(probe->state, (*answer)->state), space.distance(probe->state, (*expected)->state));
+    EXPECT_TRUE(accept(*answer));
+  }
+  EXPECT_LT(accepted_first, probes.size()) << "some probe's nearest element is not accepted";
+}
 }  // namespace
 
 TEST(PlanarNearestNeighbors, AnswersAsAScanOfEveryElementAsElementsComeAndGo)
@@ -110,6 +142,7 @@ TEST(PlanarNearestNeighbors, AnswersAsAScanOfEveryElementAsElementsComeAndGo)
   const auto start = e.setup->initialState();
   const Elements elements(space, start.get(), 200, 60, 7);
   const Elements probes(space, start.get(), 12, 4, 8);
+  const double start_x = ontological_planner::core::stateValues(start.get())[space.planarOffsets()[0]];
   const auto distance = [&](Element* const& a, Element* const& b) { return space.distance(a->state, b->state); };
   PlanarNearestNeighbors<Element*> planar(space, [](Element* const& x) { return x->state; });
   ompl::NearestNeighborsLinear<Element*> scan;
@@ -121,7 +154,10 @@ TEST(PlanarNearestNeighbors, AnswersAsAScanOfEveryElementAsElementsComeAndGo)
     planar.add(elements.all()[i]);
     scan.add(elements.all()[i]);
     if (i == 30 || i == 120 || i + 1 == elements.all().size())
+    {
       expectTheSameAnswers(space, planar, scan, probes.all());
+      expectTheNearestAccepted(space, planar, scan, probes.all(), start_x);
+    }
   }
   for (size_t i = 0; i < elements.all().size(); i += 3)
   {
@@ -130,6 +166,18 @@ TEST(PlanarNearestNeighbors, AnswersAsAScanOfEveryElementAsElementsComeAndGo)
   }
   EXPECT_FALSE(planar.remove(elements.all()[0])) << "removed before";
   expectTheSameAnswers(space, planar, scan, probes.all());
+  expectTheNearestAccepted(space, planar, scan, probes.all(), start_x);
+  EXPECT_FALSE(planar.nearestAccepted(probes.all()[0], [](Element* const&) { return false; }).has_value())
+      << "none accepted";
+  // a query right after a change sees it, though its probe is the one asked before
+  Element* probe = probes.all()[0];
+  Element* nearest_before = planar.nearest(probe);
+  Element twin{space.cloneState(probe->state)};
+  planar.add(&twin);
+  EXPECT_EQ(planar.nearest(probe), &twin);
+  EXPECT_TRUE(planar.remove(&twin));
+  EXPECT_EQ(planar.nearest(probe), nearest_before);
+  space.freeState(twin.state);
 
   std::vector<Element*> listed;
   planar.list(listed);
@@ -150,4 +198,5 @@ TEST(PlanarNearestNeighbors, NearestOfNoElementsIsAnError)
   std::vector<Element*> nbh{&probe};
   planar.nearestK(&probe, 3, nbh);
   EXPECT_TRUE(nbh.empty());
+  EXPECT_FALSE(planar.nearestAccepted(&probe, [](Element* const&) { return true; }).has_value());
 }

@@ -8,6 +8,8 @@
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 
 #include <limits>
+#include <optional>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -97,7 +99,16 @@ StateGuidedSST::Motion* StateGuidedSST::selectNode(const ompl::base::State* targ
   for (Motion* m : near)
     if (!m->inactive && (!selected || objective_->isCostBetterThan(m->cost, selected->cost)))
       selected = m;
+  if (selected)
+    return selected;
   // none within the radius: the nearest active state (the start never turns inactive)
+  const auto active = [](Motion* const& m) { return !m->inactive; };
+  if (const auto* planar = dynamic_cast<const PlanarNearestNeighbors<Motion*>*>(nn_.get()))
+  {
+    if (const std::optional<Motion*> nearest = planar->nearestAccepted(&probe, active))
+      return *nearest;
+    throw std::logic_error("StateGuidedSST: no active state in the tree");
+  }
   for (std::size_t k = 1; !selected; k += 5)
   {
     nn_->nearestK(&probe, k, near);

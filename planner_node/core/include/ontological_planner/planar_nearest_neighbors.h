@@ -10,8 +10,10 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <unordered_map>
 #include <utility>
@@ -46,6 +48,7 @@ public:
 
   void clear() override
   {
+    ++version_;
     elements_.clear();
     slots_.clear();
     columns_.clear();
@@ -57,6 +60,7 @@ public:
 
   void add(const T& data) override
   {
+    ++version_;
     const double* v = stateValues(state_of_(data));
     if (elements_.empty())
       for (Dimension& d : dimensions_)
@@ -87,6 +91,7 @@ public:
     const auto found = slots_.find(data);
     if (found == slots_.end())
       return false;
+    ++version_;
     const size_t slot = found->second;
     const size_t last = elements_.size() - 1;
     slots_.erase(found);
@@ -135,6 +140,26 @@ public:
         nbh.push_back(elements_[slot]);
   }
 
+  /** \brief The nearest element that accept takes, as the first such in the answers of nearestK with a k large
+   * enough (ranked as nearestK ranks them): one scan instead of one per k tried; none where accept takes none. */
+  std::optional<T> nearestAccepted(const T& data, const std::function<bool(const T&)>& accept) const
+  {
+    if (elements_.empty())
+      return std::nullopt;
+    squaredDistances(data);
+    std::optional<double> bound;  // the least squared sum of an accepted element
+    for (size_t i = 0; i < squared_.size(); ++i)
+      if ((!bound || squared_[i] < *bound) && accept(elements_[i]))
+        bound = squared_[i];
+    if (!bound)
+      return std::nullopt;
+    rankExactly(data, *bound);
+    for (const auto& ranked : ranked_)
+      if (accept(elements_[ranked.second]))
+        return elements_[ranked.second];
+    return std::nullopt;
+  }
+
   std::size_t size() const override { return elements_.size(); }
 
   void list(std::vector<T>& data) const override { data = elements_; }
@@ -155,10 +180,22 @@ private:
     std::vector<double> values;  ///< one per element, in slot order
   };
 
-  /** squared_[slot]: the squared distance from data's state to the element's, summed column by column. */
+  /** squared_[slot]: the squared distance from data's state to the element's, summed column by column; kept from
+   * the query before where its state's planar coordinates and the elements are the same (a selection asks the
+   * radius and then the nearest accepted). */
   void squaredDistances(const T& data) const
   {
     const double* q = stateValues(state_of_(data));
+    bool same_query = squared_version_ == version_;
+    last_query_.resize(dimensions_.size());
+    for (size_t i = 0; i < dimensions_.size(); ++i)
+    {
+      same_query = same_query && last_query_[i] == q[dimensions_[i].offset];
+      last_query_[i] = q[dimensions_[i].offset];
+    }
+    if (same_query)
+      return;
+    squared_version_ = version_;
     double same = 0.0;  // the coordinates every element holds at first
     for (const Dimension& d : dimensions_)
       if (d.column == kNoColumn)
@@ -203,7 +240,10 @@ private:
   std::vector<Column> columns_;
   std::vector<T> elements_;
   std::unordered_map<T, size_t> slots_;
+  uint64_t version_{0};  ///< counts the changes of the elements
   mutable std::vector<double> squared_;
+  mutable uint64_t squared_version_{~uint64_t{0}};  ///< the elements' version squared_ was summed for
+  mutable std::vector<double> last_query_;         ///< the planar coordinates squared_ was summed from
   mutable std::vector<double> kth_;
   mutable std::vector<std::pair<double, size_t>> ranked_;
 };
