@@ -119,14 +119,19 @@ void expectTheNearestAccepted(const WorldStateSpace& space, const PlanarNearestN
     scan.nearestK(probe, scan.size(), all);
     const auto expected = std::find_if(all.begin(), all.end(), accept);
     const std::optional<Element*> answer = planar.nearestAccepted(probe, accept);
+    // any other structure: the first accepted of its growing nearestK
+    const std::optional<Element*> scanned = ontological_planner::core::nearestAccepted<Element*>(scan, probe, accept);
     accepted_first += !all.empty() && accept(all.front());
     if (expected == all.end())
     {
       EXPECT_FALSE(answer.has_value());
+      EXPECT_FALSE(scanned.has_value());
       continue;
     }
     ASSERT_TRUE(answer.has_value());
+    ASSERT_TRUE(scanned.has_value());
     EXPECT_DOUBLE_EQ(space.distance(probe->state, (*answer)->state), space.distance(probe->state, (*expected)->state));
+    EXPECT_DOUBLE_EQ(space.distance(probe->state, (*scanned)->state), space.distance(probe->state, (*expected)->state));
     EXPECT_TRUE(accept(*answer));
   }
   EXPECT_LT(accepted_first, probes.size()) << "some probe's nearest element is not accepted";

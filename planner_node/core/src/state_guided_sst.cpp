@@ -102,24 +102,11 @@ StateGuidedSST::Motion* StateGuidedSST::selectNode(const ompl::base::State* targ
   if (selected)
     return selected;
   // none within the radius: the nearest active state (the start never turns inactive)
-  const auto active = [](Motion* const& m) { return !m->inactive; };
-  if (const auto* planar = dynamic_cast<const PlanarNearestNeighbors<Motion*>*>(nn_.get()))
-  {
-    if (const std::optional<Motion*> nearest = planar->nearestAccepted(&probe, active))
-      return *nearest;
+  const std::optional<Motion*> nearest =
+      nearestAccepted<Motion*>(*nn_, &probe, [](Motion* const& m) { return !m->inactive; });
+  if (!nearest)
     throw std::logic_error("StateGuidedSST: no active state in the tree");
-  }
-  for (std::size_t k = 1; !selected; k += 5)
-  {
-    nn_->nearestK(&probe, k, near);
-    for (Motion* m : near)
-      if (!m->inactive)
-      {
-        selected = m;
-        break;
-      }
-  }
-  return selected;
+  return *nearest;
 }
 
 StateGuidedSST::Witness* StateGuidedSST::witnessOf(const ompl::base::State* state) const

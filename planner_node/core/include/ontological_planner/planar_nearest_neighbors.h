@@ -249,6 +249,27 @@ private:
 };
 
 /**
+ * \brief The nearest element of nn that accept takes, none where it takes none: PlanarNearestNeighbors's one scan,
+ * else the first accepted of nearestK for k = 1, 6, 11, ... (OMPL's SST asks any structure so).
+ */
+template <typename T>
+std::optional<T> nearestAccepted(const ompl::NearestNeighbors<T>& nn, const T& data,
+                                 const std::function<bool(const T&)>& accept)
+{
+  if (const auto* planar = dynamic_cast<const PlanarNearestNeighbors<T>*>(&nn))
+    return planar->nearestAccepted(data, accept);
+  std::vector<T> near;
+  for (std::size_t k = 1; k <= nn.size() + 4; k += 5)
+  {
+    nn.nearestK(data, k, near);
+    for (const T& candidate : near)
+      if (accept(candidate))
+        return candidate;
+  }
+  return std::nullopt;
+}
+
+/**
  * \brief The nearest-neighbour structure of planner's tree of Motion: PlanarNearestNeighbors over a
  * WorldStateSpace (its motions' states: motion->state), else OMPL's default for planner.
  *
