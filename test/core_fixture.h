@@ -113,10 +113,11 @@ inline void expectTwoThreadsAnswerTheSameTwice(const Scene& scene, const std::st
 }
 
 /** In each scene (scenes/NAME) and for seeds 1 to 3, the planner without knowledge plans with one thread, then with
- * two and three: each answers with its seed, one thread's tree and path. With knowledge it plans with two threads,
- * then three and four: the same tree and path (one thread's draws; a world that propagates for the planner's meets
- * situations first in the states it propagates through, so one thread's kappa, clearing plans included, is met
- * otherwise). */
+ * two, three and eight: each answers with its seed, one thread's tree and path. With knowledge it plans with two
+ * threads, then three, four and eight: the same tree and path (one thread's draws; a world that propagates for the
+ * planner's meets situations first in the states it propagates through, so one thread's kappa, clearing plans
+ * included, is met otherwise). Eight threads on fewer cores leave many expansions in flight, in an order of the
+ * scheduler's, when the goal is reached. */
 inline void expectTheTreeOfOneThreadWithMore(const std::string& planner_name, const std::vector<std::string>& scenes,
                                              bool use_knowledge = false)
 {
@@ -133,7 +134,7 @@ inline void expectTheTreeOfOneThreadWithMore(const std::string& planner_name, co
       request.seed = seed;
       request.parameters.threads = fewest;
       const auto one = planner.plan(request);
-      for (const unsigned int threads : {fewest + 1, fewest + 2})
+      for (const unsigned int threads : {fewest + 1, fewest + 2, 8u})
       {
         const std::string what = name + (use_knowledge ? " knowledge" : " baseline") + " seed " +
                                  std::to_string(seed) + ", " + std::to_string(threads) + " threads";

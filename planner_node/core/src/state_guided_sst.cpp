@@ -134,6 +134,13 @@ void StateGuidedSST::represent(Witness* witness, Motion* motion)
   retire(beaten);
 }
 
+void StateGuidedSST::release(Motion* from)
+{
+  --from->children;
+  if (from->inactive)
+    retire(from);  // beaten while the expansion was in flight: removed now if it is a leaf
+}
+
 void StateGuidedSST::retire(Motion* motion)
 {
   motion->inactive = true;
@@ -196,12 +203,9 @@ bool StateGuidedSST::redraw(Expansion& e, ompl::base::State* scratch, ompl::cont
     e.from_distance = si_->distance(selected->state, e.target);
     if (selected != e.from)
     {
-      Motion* drawn = e.from;
+      release(e.from);
       e.from = selected;
       ++selected->children;
-      --drawn->children;
-      if (drawn->inactive)
-        retire(drawn);
       reselected = true;
     }
   }
@@ -224,9 +228,7 @@ bool StateGuidedSST::add(Expansion& e, ompl::base::Goal& goal, Progress& progres
 {
   Motion* from = e.from;
   const auto dropped = [&] {
-    --from->children;
-    if (from->inactive)
-      retire(from);  // beaten while the expansion was in flight: removed now if it is a leaf
+    release(from);
     return false;
   };
   if (e.valid_steps < siC_->getMinControlDuration())
@@ -308,14 +310,13 @@ ompl::base::PlannerStatus StateGuidedSST::solve(const ompl::base::PlannerTermina
   size_t judged = 0;
   const bool revising =
       pipeline.worlds() > 1 && interchangeable_worlds_ && (state_free_controls_ || redrawable_controls_);
-  std::deque<Expansion*> in_flight;  // drawn, not added yet (in order), when revising
+  std::deque<Expansion*> in_flight;  // drawn, not added yet (in order)
   ExpansionPipeline::Steps steps;
   steps.window = [&] { return pipeline.window(nn_->size()); };
   steps.draw = [&](size_t i, const ompl::control::SpaceInformation&) {
     draw(slots[i], goal_s);
     slots[i].drawn_after = judged;
-    if (revising)
-      in_flight.push_back(&slots[i]);
+    in_flight.push_back(&slots[i]);
   };
   steps.propagate = [&](size_t i, const ompl::control::SpaceInformation& world) {
     Expansion& e = slots[i];
@@ -323,8 +324,7 @@ ompl::base::PlannerStatus StateGuidedSST::solve(const ompl::base::PlannerTermina
   };
   steps.add = [&](size_t i) {
     ++judged;
-    if (revising)
-      in_flight.pop_front();  // slots[i]: added in the order drawn
+    in_flight.pop_front();  // slots[i]: added in the order drawn
     return add(slots[i], *goal, progress, in_flight);
   };
   if (revising)
@@ -332,6 +332,10 @@ ompl::base::PlannerStatus StateGuidedSST::solve(const ompl::base::PlannerTermina
       return slots[i].drawn_after < judged && redraw(slots[i], scratch, scratch_control);
     };
   const size_t revised = pipeline.run(steps, ptc);
+  // drawn after the expansion that reached the goal, so never added: how many depends on the threads' timing, so
+  // their states are released as one thread, which draws none of them, would have left them
+  for (Expansion* e : in_flight)
+    release(e->from);
   for (auto& e : slots)
   {
     siC_->freeControl(e.control);

@@ -37,7 +37,9 @@ namespace ontological_planner::core
  * next expansion (target, selection, control, duration), propagates it in its world while the others draw and
  * add, and the motions are judged against the witnesses and join the tree in the order drawn (ExpansionPipeline:
  * the same seed and number of propagators give the same tree). A state an expansion in flight starts from
- * counts as one of its children until the expansion is added, so it is not removed meanwhile. Over interchangeable
+ * counts as one of its children until the expansion is added, so it is not removed meanwhile (those drawn after the
+ * expansion that reaches the goal are let go when the search ends, so the tree is the same whatever the threads'
+ * timing). Over interchangeable
  * worlds it grows the very tree of one thread where its draws can be made again from another state with the same
  * numbers: controls that do not depend on the state (no knowledge), or a RedrawableControlSampler's (knowledge's).
  * Right before an expansion is judged, if motions joined the tree since its draw, its target is sampled again from
@@ -134,6 +136,9 @@ private:
   Witness* witnessOf(const ompl::base::State* state) const;
   /** Makes motion the representative of witness (a new one at motion's state if witness is nullptr). */
   void represent(Witness* witness, Motion* motion);
+  /** An expansion from this state is added, dropped or redrawn from another: one child less, and the state is
+   * removed (retire) if it turned inactive meanwhile and is a leaf now. */
+  void release(Motion* from);
   /** Turns motion inactive and removes it, and then its ancestors, while it is an inactive leaf. */
   void retire(Motion* motion);
   void freeMemory();
