@@ -449,6 +449,7 @@ void BatchPDST::propagate(Expansion& e, const ompl::control::SpaceInformation& w
   e.valid_steps = 0;
   const auto& propagator = *world.getStatePropagator();
   const double step = world.getPropagationStepSize();
+  bool cut_short = false;
   if (e.steps > 0)
   {
     propagator.propagate(e.branch, e.control, step, e.end);
@@ -457,8 +458,13 @@ void BatchPDST::propagate(Expansion& e, const ompl::control::SpaceInformation& w
       project(e.end, 1);
       keep(e.end, 1);
       e.valid_steps = 1;
-      for (unsigned int i = 1; i < e.steps && !e.cut_short.load(std::memory_order_relaxed); ++i)
+      for (unsigned int i = 1; i < e.steps; ++i)
       {
+        if (e.cut_short.load(std::memory_order_relaxed))
+        {
+          cut_short = true;
+          break;
+        }
         propagator.propagate(e.end, e.control, step, e.scratch);
         if (!world.isValid(e.scratch))
           break;
@@ -471,7 +477,12 @@ void BatchPDST::propagate(Expansion& e, const ompl::control::SpaceInformation& w
   }
   if (e.valid_steps == 0)
     si_->copyState(e.end, e.branch);
-  memory.keep((projection_values + (keeping ? static_cast<size_t>(e.valid_steps) * values : 0)) * sizeof(double));
+  // cut short, it is propagated again; shorter than the shortest duration, it is not added: nothing reads what it
+  // wrote, so its room is the next propagation's in this world
+  const bool read_later = !cut_short && e.valid_steps >= siC_->getMinControlDuration();
+  memory.keep(read_later ? (projection_values + (keeping ? static_cast<size_t>(e.valid_steps) * values : 0)) *
+                               sizeof(double)
+                         : 0);
 }
 
 BumpArena& BatchPDST::worldMemory(const ompl::control::SpaceInformation& world) const

@@ -60,8 +60,9 @@ public:
 
   /** \brief Bytes of the states along the motions a planner keeps, so that an expansion starting along a motion
    * copies its state instead of propagating to it; beyond it the motions keep their projections only. It counts
-   * the motions added: a propagation that is not (drawn again, or shorter than the shortest duration) leaves what it
-   * wrote in its world's memory, uncounted, until the tree is cleared. */
+   * the motions added. A propagation cut short (drawn again while in flight) or shorter than the shortest duration
+   * leaves its room to the next propagation in its world; one drawn again once it had ended leaves what it wrote
+   * in its world's memory, uncounted, until the tree is cleared. */
   static constexpr size_t kKeptStatesBudget = size_t{128} << 20;
   /** Expansions in flight at most per world in one world's tree with several worlds (2 worlds without knowledge,
    * weak_push, chain_3, scale_64, 2 seeds each: 2, 3 and 4 within 4 % of each other; 1 was about 10 % slower). */
