@@ -479,10 +479,13 @@ void BatchPDST::propagate(Expansion& e, const ompl::control::SpaceInformation& w
     si_->copyState(e.end, e.branch);
   // cut short, it is propagated again; shorter than the shortest duration, it is not added: nothing reads what it
   // wrote, so its room is the next propagation's in this world
-  const bool read_later = !cut_short && e.valid_steps >= siC_->getMinControlDuration();
-  memory.keep(read_later ? (projection_values + (keeping ? static_cast<size_t>(e.valid_steps) * values : 0)) *
-                               sizeof(double)
-                         : 0);
+  const size_t written = projection_values + (keeping ? static_cast<size_t>(e.valid_steps) * values : 0);
+  memory.keep(!cut_short && lastsTheShortestDuration(e) ? written * sizeof(double) : 0);
+}
+
+bool BatchPDST::lastsTheShortestDuration(const Expansion& e) const
+{
+  return e.valid_steps >= siC_->getMinControlDuration();
 }
 
 BumpArena& BatchPDST::worldMemory(const ompl::control::SpaceInformation& world) const
@@ -506,7 +509,7 @@ bool BatchPDST::add(Expansion& e, ompl::base::Goal& goal, bool goal_sampleable, 
 
 bool BatchPDST::addMotion(Expansion& e, ompl::base::Goal& goal, Progress& progress)
 {
-  if (e.valid_steps < siC_->getMinControlDuration())
+  if (!lastsTheShortestDuration(e))
     return false;
   auto* added = tree_memory_.make<Trajectory>();
   added->start = si_->cloneState(e.branch);

@@ -311,6 +311,7 @@ ompl::base::PlannerStatus StateGuidedSST::solve(const ompl::base::PlannerTermina
   const bool revising =
       pipeline.worlds() > 1 && interchangeable_worlds_ && (state_free_controls_ || redrawable_controls_);
   std::deque<Expansion*> in_flight;  // drawn, not added yet (in order)
+  const std::deque<Expansion*> none;  // what an addition outdates without revised draws
   ExpansionPipeline::Steps steps;
   steps.window = [&] { return pipeline.window(nn_->size()); };
   steps.draw = [&](size_t i, const ompl::control::SpaceInformation&) {
@@ -325,7 +326,7 @@ ompl::base::PlannerStatus StateGuidedSST::solve(const ompl::base::PlannerTermina
   steps.add = [&](size_t i) {
     ++judged;
     in_flight.pop_front();  // slots[i]: added in the order drawn
-    return add(slots[i], *goal, progress, in_flight);
+    return add(slots[i], *goal, progress, revising ? in_flight : none);
   };
   if (revising)
     steps.revise = [&](size_t i) {

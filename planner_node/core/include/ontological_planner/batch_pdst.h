@@ -234,6 +234,8 @@ private:
   /** Reaches e's branch state in world (where the draw did not) and propagates e's control while valid, keeping the
    * projection of each state. */
   void propagate(Expansion& e, const ompl::control::SpaceInformation& world) const;
+  /** True when e's motion lasted the shortest duration: it is added (unless propagated again). */
+  bool lastsTheShortestDuration(const Expansion& e) const;
   /** The memory of world's propagations. \throws std::logic_error for a world that is not a propagator. */
   BumpArena& worldMemory(const ompl::control::SpaceInformation& world) const;
   /** The state steps along trajectory, into state. */
